@@ -1,0 +1,31 @@
+/// \file main.cpp
+/// `lanecast render | cast | scenes` (DESIGN.md §11). Exit status 0 on success, 2 on any
+/// error (including command-line errors), with one line "lanecast: ..." on stderr.
+#include "commands.hpp"
+
+#include <exception>
+#include <memory>
+#include <vector>
+
+int main(int argc, char** argv) {
+    using namespace lanecast::cli;
+    CLI::App app{"Orthographic ray casting of spheres and planes (lanecast kernel).", "lanecast"};
+    app.require_subcommand(1);
+    std::vector<std::unique_ptr<Command>> commands;
+    commands.push_back(add_render_command(app));
+    commands.push_back(add_cast_command(app));
+    commands.push_back(add_scenes_command(app));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help
+        return fail(std::string(e.what()) + " (see lanecast --help)");
+    }
+    try {
+        for (const auto& c : commands)
+            if (c->selected()) return c->run();
+    } catch (const std::exception& e) {  // e.g. std::bad_alloc for a huge view plane
+        return fail(e.what());
+    }
+    return fail("no subcommand");
+}

@@ -1,0 +1,101 @@
+#include "choices.hpp"
+#include "commands.hpp"
+
+#include <lanecast/render.hpp>
+#include <scenefile/atomic_file.hpp>
+#include <scenefile/png_writer.hpp>
+#include <scenefile/rays_csv.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+
+namespace lanecast::cli {
+namespace {
+
+class RenderCommand final : public Command {
+public:
+    explicit RenderCommand(CLI::App& app)
+        : Command(app.add_subcommand("render", "render a scene through its view plane to a PNG")) {
+        CLI::App& cmd = subcommand();
+        add_scene_options(cmd, scene_, false);
+        cmd.add_option("-o,--output", output_, "PNG file (default: <scene name>.png)");
+        cmd.add_option("--tracer", tracer_, "colour, depth, normal or id")
+            ->check(CLI::IsMember(tracer_names()))->capture_default_str();
+        cmd.add_option("--tone", tone_, "tone mapping: max-to-one or clamp")
+            ->check(CLI::IsMember(tone_names()))->capture_default_str();
+        cmd.add_option("--threads", threads_, "worker threads (0 = all cores)")
+            ->check(CLI::NonNegativeNumber)->capture_default_str();
+        cmd.add_option("--hres", hres_, "override the view plane's columns")->check(CLI::PositiveNumber);
+        cmd.add_option("--vres", vres_, "override the view plane's rows")->check(CLI::PositiveNumber);
+        cmd.add_option("--pixel-size", pixel_size_, "override the pixel size")->check(CLI::PositiveNumber);
+        cmd.add_option("--hits", hits_, "also write id,t per pixel (bottom row first) to this CSV file");
+        cmd.add_flag("--no-binning", no_binning_, "test every sphere for every packet (same answers, slower)");
+    }
+
+    int run() const override {
+        const auto loaded = load_and_build(scene_);
+        if (!loaded) return fail(loaded.error());
+        const scenefile::SceneDescription& desc = loaded->description;
+        ViewPlane view = desc.view;
+        if (hres_ > 0) view.hres = hres_;
+        if (vres_ > 0) view.vres = vres_;
+        if (pixel_size_ > 0) view.pixel_size = pixel_size_;
+        const std::string png_path = output_.empty() ? desc.name + ".png" : output_;
+
+        // Create every output first: an unwritable directory fails before any work, and
+        // no file is replaced unless all of them were written completely.
+        auto png = scenefile::AtomicFile::create(png_path);
+        if (!png) return fail(png.error());
+        std::optional<scenefile::AtomicFile> hits;
+        if (!hits_.empty()) {
+            auto file = scenefile::AtomicFile::create(hits_);
+            if (!file) return fail(file.error());
+            hits.emplace(std::move(file).value());
+        }
+
+        RenderOptions options;
+        options.precision = to_precision(scene_.precision);
+        options.tracer = to_tracer(tracer_);
+        options.threads = threads_;
+        options.binning = !no_binning_;
+        const auto start = std::chrono::steady_clock::now();
+        const auto frame = render(loaded->scene, view, options);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!frame) return fail(desc.origin + ": render: " + frame.error());
+
+        if (auto err = scenefile::write_png(png->stream(), display(*frame, view.gamma, to_tone(tone_)), png_path))
+            return fail(*err);
+        if (hits) {
+            const std::string text = scenefile::format_hits(frame->id, frame->t);
+            if (std::fwrite(text.data(), 1, text.size(), hits->stream()) != text.size())
+                return fail(hits_ + ": cannot write file");
+            if (auto err = hits->commit()) return fail(*err);
+        }
+        if (auto err = png.value().commit()) return fail(*err);
+
+        const double rays = double(view.hres) * double(view.vres);
+        std::printf("%s: %dx%d, %s, %.0f rays in %.2f ms, %.1f Mrays/s -> %s\n", desc.name.c_str(),
+                    view.hres, view.vres, scene_.precision.c_str(), rays, seconds * 1e3,
+                    rays / seconds * 1e-6, png_path.c_str());
+        return 0;
+    }
+
+private:
+    SceneOptions scene_;
+    std::string output_;
+    std::string tracer_ = "colour";
+    std::string tone_ = "max-to-one";
+    int threads_ = 0;
+    int hres_ = 0;
+    int vres_ = 0;
+    double pixel_size_ = 0;
+    std::string hits_;
+    bool no_binning_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> add_render_command(CLI::App& app) { return std::make_unique<RenderCommand>(app); }
+
+}  // namespace lanecast::cli

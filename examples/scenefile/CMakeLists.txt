@@ -1,0 +1,36 @@
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+
+# The built-in scenes are the JSON files of examples/scenes/, embedded as raw string literals.
+# Generated at build time so that editing a scene file rebuilds the table.
+set(lanecast_scene_files
+  ${CMAKE_CURRENT_SOURCE_DIR}/../scenes/chapter3-opener.json
+  ${CMAKE_CURRENT_SOURCE_DIR}/../scenes/fig3-18-red-sphere.json
+  ${CMAKE_CURRENT_SOURCE_DIR}/../scenes/fig3-20-two-spheres-plane.json
+  ${CMAKE_CURRENT_SOURCE_DIR}/../scenes/fig3-21-two-spheres-plane-300.json)
+set(lanecast_scene_data ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene_data.cpp)
+add_custom_command(
+  OUTPUT ${lanecast_scene_data}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${lanecast_scene_data} "-DINPUTS=${lanecast_scene_files}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
+  DEPENDS ${lanecast_scene_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
+  COMMENT "Embedding the built-in scene files"
+  VERBATIM)
+
+add_library(lanecast_scenefile STATIC
+  src/atomic_file.cpp
+  src/text_file.cpp
+  src/json_fields.cpp
+  src/scene_file.cpp
+  src/builtin_scenes.cpp
+  src/random_scene.cpp
+  src/rays_csv.cpp
+  src/hits_csv.cpp
+  src/png_writer.cpp
+  ${lanecast_scene_data})
+add_library(lanecast::scenefile ALIAS lanecast_scenefile)
+target_include_directories(lanecast_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(lanecast_scenefile PUBLIC cxx_std_20)
+target_link_libraries(lanecast_scenefile PUBLIC lanecast::kernel
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG lanecast::warnings)

@@ -1,0 +1,47 @@
+#pragma once
+/// \file scene_file.hpp
+/// The JSON scene format of DESIGN.md §11, parsed into a view plane and a SceneBuilder.
+#include <lanecast/render.hpp>
+#include <lanecast/scene.hpp>
+#include <lanecast/status.hpp>
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace lanecast::scenefile {
+
+/// A parsed scene file. The objects are not validated yet: `build_scene` does that.
+struct SceneDescription {
+    std::string name;              ///< the "name" field, else the file name without ".json"
+    std::string source;            ///< the "source" field, else empty
+    std::string origin;            ///< what error messages name: the path, or the built-in's file name
+    ViewPlane view;                ///< "view_plane" (defaults 200×200, s = 1, gamma 1, zw 100)
+    SceneBuilder builder;          ///< objects in file order (id = index), epsilon, background
+    std::size_t object_count = 0;  ///< number of objects added to `builder`
+};
+
+/// Parses a scene from JSON text. Format (every key but "objects" optional):
+///   name, source: strings; epsilon: number >= 0 (default 1e-6); background: [r,g,b] >= 0;
+///   view_plane: {hres, vres: integers > 0; pixel_size, gamma: numbers > 0; zw: number};
+///   objects: array of {"type":"sphere", center:[x,y,z], radius, color:[r,g,b]} or
+///            {"type":"plane", point:[x,y,z], normal:[x,y,z], color:[r,g,b]} — all four
+///            keys of an object are required.
+/// Unknown keys, duplicate keys, wrong types and wrong array lengths are errors. The error is
+/// one line starting with "ORIGIN: ", e.g. "s.json: line 3, column 6: syntax error ...",
+/// "s.json: objects[3]: radius: expected a number", "s.json: view_plane: unknown key \"hress\"".
+/// Never throws.
+[[nodiscard]] Expected<SceneDescription> parse_scene(std::string_view json_text,
+                                                     const std::string& origin);
+
+/// Reads the file at `path` and parses it with origin = path. Never throws.
+[[nodiscard]] Expected<SceneDescription> load_scene_file(const std::string& path);
+
+/// Builds `desc.builder` with the given settings. Validation errors of SceneBuilder::build are
+/// returned as "ORIGIN: object 2 (plane): normal: must be non-zero and finite".
+[[nodiscard]] Expected<Scene> build_scene(const SceneDescription& desc,
+                                          Precisions precisions = Precisions::both,
+                                          Quadratic quadratic = Quadratic::stable,
+                                          Isa isa = Isa::best);
+
+}  // namespace lanecast::scenefile

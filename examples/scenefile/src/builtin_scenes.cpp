@@ -1,0 +1,54 @@
+#include <scenefile/builtin_scenes.hpp>
+#include <scenefile/random_scene.hpp>
+
+#include "embedded_scenes.hpp"
+
+#include <array>
+#include <filesystem>
+#include <system_error>
+
+namespace lanecast::scenefile {
+namespace {
+
+/// The procedural scenes: sphere count and seed (the seed is the count, for reproducibility).
+struct RandomScene {
+    const char* name;
+    std::size_t count;
+};
+constexpr std::array<RandomScene, 2> kRandomScenes{{{"random-1000", 1000}, {"random-100000", 100000}}};
+
+bool is_file_name(const std::string& s) {
+    std::error_code ec;
+    return s.ends_with(".json") || std::filesystem::is_regular_file(s, ec);
+}
+
+}  // namespace
+
+std::vector<std::string> builtin_scene_names() {
+    std::vector<std::string> names;
+    for (const auto& e : detail::embedded_scenes()) {
+        const auto d = parse_scene(e.json, e.file_name);
+        names.push_back(d ? d->name : std::filesystem::path(e.file_name).stem().string());
+    }
+    for (const auto& r : kRandomScenes) names.emplace_back(r.name);
+    return names;
+}
+
+Expected<SceneDescription> load_builtin(std::string_view name) {
+    for (const auto& e : detail::embedded_scenes()) {
+        auto d = parse_scene(e.json, e.file_name);
+        if (!d || d->name == name) return d;
+    }
+    for (const auto& r : kRandomScenes)
+        if (name == r.name) return make_random_scene(r.count, r.count);
+    std::string list;
+    for (const auto& n : builtin_scene_names()) list += (list.empty() ? "" : ", ") + n;
+    return Expected<SceneDescription>::failure("unknown scene \"" + std::string(name) +
+                                               "\" (not a file; built-in scenes: " + list + ")");
+}
+
+Expected<SceneDescription> load_scene(const std::string& name_or_path) {
+    return is_file_name(name_or_path) ? load_scene_file(name_or_path) : load_builtin(name_or_path);
+}
+
+}  // namespace lanecast::scenefile

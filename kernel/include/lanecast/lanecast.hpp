@@ -1,0 +1,8 @@
+#pragma once
+/// \file lanecast.hpp
+/// The one header a host includes: scenes, packets, hits, view planes and images.
+#include <lanecast/packet.hpp>
+#include <lanecast/render.hpp>
+#include <lanecast/scene.hpp>
+#include <lanecast/status.hpp>
+#include <lanecast/vec3.hpp>

@@ -1,0 +1,127 @@
+#pragma once
+/// \file scene.hpp
+/// Scene description, validation and the immutable scene that answers ray queries.
+#include <lanecast/packet.hpp>
+#include <lanecast/status.hpp>
+#include <lanecast/vec3.hpp>
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lanecast {
+
+/// How the sphere quadratic is solved (DESIGN.md §6).
+enum class Quadratic {
+    stable,    ///< Ray Tracing Gems ch. 7, eqs. 7–10 (default)
+    textbook,  ///< the chapter's Listing 3.6
+};
+
+/// Which precisions a scene is built to answer.
+enum class Precisions { both, float_only, double_only };
+
+/// Instruction sets the kernel is compiled for; `best` picks the widest the CPU has,
+/// unless the environment variable LANECAST_ISA (sse4.2|avx2|avx512) forces one.
+enum class Isa { best, sse4_2, avx2, avx512 };
+
+/// "sse4.2", "avx2", "avx512" or "best".
+[[nodiscard]] const char* to_string(Isa isa) noexcept;
+/// The ISAs this CPU can run, narrowest first (always contains sse4_2 on x86-64).
+[[nodiscard]] std::vector<Isa> supported_isas();
+
+/// A sphere as described by the host.
+struct SphereDesc {
+    Vec3 center;
+    double radius = 1;
+    Color color{1, 1, 1};
+};
+
+/// A plane in point–normal form; the normal need not be unit length (normalized at build).
+struct PlaneDesc {
+    Vec3 point;
+    Vec3 normal{0, 1, 0};
+    Color color{1, 1, 1};
+};
+
+class Scene;
+
+/// Collects objects in insertion order; `build` validates and freezes them.
+/// The n-th object added (spheres and planes counted together) has id n.
+class SceneBuilder {
+public:
+    SceneBuilder& add(const SphereDesc& s);
+    SceneBuilder& add(const PlaneDesc& p);
+    /// Roots are accepted only if epsilon < t < +inf. Default 1e-6.
+    SceneBuilder& epsilon(double e);
+    SceneBuilder& quadratic(Quadratic q);
+    SceneBuilder& background(Color c);
+    /// Force an ISA; the default `best` honours LANECAST_ISA.
+    SceneBuilder& isa(Isa i);
+
+    /// Validates every object. Errors name the object index, its kind and the field,
+    /// e.g. "object 2 (plane): normal: must be non-zero and finite". A scene whose values
+    /// overflow float when squared is refused when float queries are asked for.
+    [[nodiscard]] Expected<Scene> build(Precisions p = Precisions::both) const;
+
+private:
+    struct Object {
+        bool is_sphere;
+        SphereDesc sphere;
+        PlaneDesc plane;
+    };
+    std::vector<Object> objects_;
+    double epsilon_ = 1e-6;
+    Quadratic quadratic_ = Quadratic::stable;
+    Color background_{};
+    Isa isa_ = Isa::best;
+    friend class Scene;
+};
+
+/// Immutable, cheap to copy (shared), safe to query from many threads at once.
+class Scene {
+public:
+    [[nodiscard]] std::size_t size() const noexcept;
+    [[nodiscard]] std::size_t sphere_count() const noexcept;
+    [[nodiscard]] std::size_t plane_count() const noexcept;
+    [[nodiscard]] bool is_sphere(int id) const noexcept;
+    /// Precondition for the accessors: 0 <= id < size() and the object has that kind.
+    [[nodiscard]] SphereDesc sphere(int id) const;
+    [[nodiscard]] PlaneDesc plane(int id) const;  ///< normal returned normalized
+    [[nodiscard]] Color color(int id) const;
+    [[nodiscard]] Color background() const noexcept;
+    [[nodiscard]] double epsilon() const noexcept;
+    [[nodiscard]] Quadratic quadratic() const noexcept;
+    [[nodiscard]] Isa isa() const noexcept;  ///< the ISA actually chosen (never `best`)
+    [[nodiscard]] bool supports_float() const noexcept;
+    [[nodiscard]] bool supports_double() const noexcept;
+    /// The kernel variant chosen for this scene, e.g.
+    /// "isa=avx512 quadratic=stable objects=35 spheres=35 planes=0 kernel=spheres-only".
+    [[nodiscard]] std::string describe() const;
+
+    /// Nearest hit per active lane. Inactive lanes get a miss and are not read.
+    /// With `geometry`, the hit point and normal of each lane's winner are written too.
+    template <class T>
+    [[nodiscard]] Status intersect(const RayPacket<T>& rays, HitPacket<T>& hits,
+                                   LaneMask active = kAllLanes,
+                                   HitGeometry<T>* geometry = nullptr) const noexcept;
+    /// Same for rays sharing one direction; per-object terms are computed once per packet.
+    template <class T>
+    [[nodiscard]] Status intersect(const CoherentPacket<T>& rays, HitPacket<T>& hits,
+                                   LaneMask active = kAllLanes,
+                                   HitGeometry<T>* geometry = nullptr) const noexcept;
+    /// Any number of rays; `hits.size()` must equal `rays.size()`.
+    template <class T>
+    [[nodiscard]] Status intersect(std::span<const Ray<T>> rays, std::span<Hit<T>> hits) const noexcept;
+
+    struct Impl;  ///< SoA storage and dispatch table (kernel/src)
+    [[nodiscard]] const Impl& impl() const noexcept { return *impl_; }
+
+private:
+    friend class SceneBuilder;
+    explicit Scene(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+    std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace lanecast

@@ -1,0 +1,25 @@
+#pragma once
+// Vectorized ray–plane solve in point–normal form, t = (a − o)·n / (d·n) (DESIGN.md §5):
+// accurate for grazing rays, unlike −(n·o + w)/(n·d). Parallel rays give ±inf or NaN,
+// which `accepted` rejects, as it rejects a ray lying in the plane (0/0).
+#include "intersect_sphere.hpp"
+
+namespace lanecast::detail {
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
+
+template <class T, class Arch>
+inline typename Simd<T, Arch>::B plane_hit(const RayLanes<T, Arch>& r, T px, T py, T pz, T nx, T ny,
+                                           T nz, typename Simd<T, Arch>::B eps,
+                                           typename Simd<T, Arch>::M& ok) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    const B num = (B(px) - r.ox) * B(nx) + (B(py) - r.oy) * B(ny) + (B(pz) - r.oz) * B(nz);
+    const B den = r.dx * B(nx) + r.dy * B(ny) + r.dz * B(nz);
+    const B t = num / den;
+    ok = r.valid & S::accepted(t, eps);
+    return t;
+}
+
+}  // namespace
+}  // namespace lanecast::detail

@@ -1,0 +1,47 @@
+#pragma once
+// The table of kernels one ISA provides. Each isa_*.cpp fills one; the scene picks the entries
+// for its variant (what it holds, which formulation) once, at build time.
+#include "ortho_tile.hpp"
+#include "scene_view.hpp"
+
+#include <lanecast/packet.hpp>
+
+namespace lanecast::detail {
+
+/// Compile-time features of a kernel variant (bvh-style flags, combined with `|`).
+enum Feature : unsigned {
+    kSpheres = 1u,   ///< the scene holds spheres
+    kPlanes = 2u,    ///< the scene holds planes
+    kTextbook = 4u,  ///< Listing 3.6 instead of the stable solve
+};
+inline constexpr unsigned kVariantCount = 8;
+
+template <class T>
+using PacketFn = void (*)(const SceneView<T>&, const RayPacket<T>&, HitPacket<T>&, LaneMask);
+template <class T>
+using CoherentFn = void (*)(const SceneView<T>&, const CoherentPacket<T>&, HitPacket<T>&, LaneMask);
+template <class T>
+using StreamFn = void (*)(const SceneView<T>&, const Ray<T>*, Hit<T>*, std::size_t);
+template <class T>
+using TileFn = void (*)(const OrthoTile<T>&);
+
+template <class T>
+struct KernelsFor {
+    PacketFn<T> packet[kVariantCount];
+    CoherentFn<T> coherent[kVariantCount];
+    StreamFn<T> stream[kVariantCount];
+    /// Orthographic rays d = (0, 0, −1), stable formulation, spheres in the tile's order.
+    TileFn<T> ortho_tile[2];  ///< [has planes]
+    int lanes;                ///< rays per vector in the tile kernel
+};
+
+struct KernelSet {
+    KernelsFor<float> f32;
+    KernelsFor<double> f64;
+};
+
+KernelSet kernels_sse42() noexcept;
+KernelSet kernels_avx2() noexcept;
+KernelSet kernels_avx512() noexcept;
+
+}  // namespace lanecast::detail

@@ -1,0 +1,49 @@
+#pragma once
+// The orthographic special case d = (0, 0, −1), stable formulation. With a = 1 the stable
+// solve's Δ = r² − |f + (b′/a)d|² reduces exactly to r² − (fx² + fy²) and b′ = fz, so the
+// roots are fz ∓ √Δ: no divide at all, and fx, fy, fz are shared by whole rows of a render.
+// Δ equals the general solve's bit for bit; the near root fz − √Δ replaces c/q (a few ulp
+// apart, both accurate away from the sphere's surface).
+#include "traverse.hpp"
+
+namespace lanecast::detail {
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
+
+/// Roots fz ∓ √Δ of one sphere for W orthographic rays with offsets fx, fy, fz (= o − c).
+template <class T, class Arch>
+inline typename Simd<T, Arch>::B ortho_sphere(typename Simd<T, Arch>::B fx, typename Simd<T, Arch>::B fy,
+                                              typename Simd<T, Arch>::B fz, T r2,
+                                              typename Simd<T, Arch>::B eps,
+                                              typename Simd<T, Arch>::M& ok) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    const B delta = B(r2) - (fx * fx + fy * fy);
+    ok = ok & (delta >= B(T(0)));
+    if (xsimd::none(ok)) return B(T(0));
+    const B sq = xsimd::sqrt(delta);
+    return S::choose_root(fz - sq, fz + sq, eps, ok);
+}
+
+/// All objects in id order for orthographic rays `r` (direction (0, 0, −1)).
+template <class T, class Arch, unsigned F>
+inline void ortho_traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r,
+                           typename Simd<T, Arch>::B& best_t, typename Simd<T, Arch>::B& best_id) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    const B eps(s.epsilon);
+    if constexpr ((F & kSpheres) != 0) {
+        const SphereView<T>& sp = s.spheres;
+        for (std::size_t i = 0; i < sp.n; ++i) {
+            auto ok = r.valid;
+            const B t = ortho_sphere<T, Arch>(r.ox - B(sp.cx[i]), r.oy - B(sp.cy[i]), r.oz - B(sp.cz[i]),
+                                              sp.r2[i], eps, ok);
+            if (xsimd::none(ok)) continue;
+            S::template commit<false>(ok, t, B(sp.id[i]), best_t, best_id);
+        }
+    }
+    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch>(s.planes, r, eps, best_t, best_id);
+}
+
+}  // namespace
+}  // namespace lanecast::detail

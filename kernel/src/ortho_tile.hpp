@@ -1,0 +1,32 @@
+#pragma once
+// One screen tile of an orthographic render (rays o = (x, y, zw), d = (0, 0, −1)), as the
+// tile kernel sees it: the spheres that can reach the tile, gathered into the tile's own
+// SoA arrays in the order they must be tried, the planes, and where the answers go.
+#include "scene_view.hpp"
+
+#include <cstdint>
+
+namespace lanecast::detail {
+
+template <class T>
+struct OrthoTile {
+    // Spheres, front to back by `lower` (ties by id) when `early_exit`, else by id.
+    const T *cx, *cy;
+    const T *fz;     ///< zw − cz: the ray's z offset from the centre (shared by every pixel)
+    const T *r2;
+    const T *lower;  ///< fz − r, a lower bound of any root this sphere can return
+    const T *id;
+    std::size_t ns;
+    bool early_exit;  ///< stop once no remaining sphere can beat or tie any lane's hit
+    PlaneView<T> planes;
+    T epsilon, zw;
+    // Pixel origins x per column and y per row of the whole frame (eq. 3.10).
+    const T *xs, *ys;
+    int hres, vres;
+    int c0, r0, w, h;  ///< the tile: columns [c0, c0+w), rows [r0, r0+h); w ≤ 8
+    // Frame-wide outputs, row-major with stride hres (row 0 = bottom).
+    double* t_out;
+    std::int32_t* id_out;
+};
+
+}  // namespace lanecast::detail

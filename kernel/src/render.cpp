@@ -1,0 +1,54 @@
+// lanecast::render: validates the view, runs the hit pass, then the tracer turns hits into colours.
+#include "ortho_render.hpp"
+#include "tracers.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <string>
+
+namespace lanecast {
+
+namespace {
+
+// Frames up to 2^28 pixels (16384²): beyond that, sizes would overflow int arithmetic.
+constexpr long long kMaxPixels = 1ll << 28;
+
+std::string check_view(const ViewPlane& vp) {
+    if (vp.hres <= 0 || vp.vres <= 0) return "view_plane: hres and vres must be > 0";
+    if (static_cast<long long>(vp.hres) * vp.vres > kMaxPixels) return "view_plane: more than 2^28 pixels";
+    if (!std::isfinite(vp.pixel_size) || !(vp.pixel_size > 0)) return "view_plane: pixel_size must be finite and > 0";
+    if (!std::isfinite(vp.gamma) || !(vp.gamma > 0)) return "view_plane: gamma must be finite and > 0";
+    if (!std::isfinite(vp.zw)) return "view_plane: zw must be finite";
+    return "";
+}
+
+}  // namespace
+
+Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
+    if (!check_view(vp).empty() || opt.threads < 0) return Status::invalid_argument;
+    const Scene::Impl& m = scene.impl();
+    const bool f32 = opt.precision == Precision::f32;
+    if (f32 ? !m.has_float : !m.has_double) return Status::unsupported_precision;
+    const int threads = opt.threads > 0 ? opt.threads : omp_get_num_procs();
+    const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
+    frame.hres = vp.hres, frame.vres = vp.vres;
+    frame.id.resize(n), frame.t.resize(n), frame.rgb.resize(n);
+    if (f32)
+        detail::render_hits<float>(m, vp, opt, threads, frame);
+    else
+        detail::render_hits<double>(m, vp, opt, threads, frame);
+    detail::shade(m, vp, opt.tracer, threads, frame);
+    return Status::ok;
+}
+
+Expected<Frame> render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
+    if (const std::string err = check_view(vp); !err.empty()) return Expected<Frame>::failure(err);
+    if (opt.threads < 0) return Expected<Frame>::failure("threads: must be >= 0");
+    Frame frame;
+    if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok)
+        return Expected<Frame>::failure(std::string("render: ") + to_string(s));
+    return frame;
+}
+
+}  // namespace lanecast

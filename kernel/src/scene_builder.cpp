@@ -1,0 +1,115 @@
+// SceneBuilder: collects descriptions, validates them once, and freezes them into SoA arrays.
+#include "scene_impl.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace lanecast {
+
+SceneBuilder& SceneBuilder::add(const SphereDesc& s) { objects_.push_back({true, s, {}}); return *this; }
+SceneBuilder& SceneBuilder::add(const PlaneDesc& p) { objects_.push_back({false, {}, p}); return *this; }
+SceneBuilder& SceneBuilder::epsilon(double e) { epsilon_ = e; return *this; }
+SceneBuilder& SceneBuilder::quadratic(Quadratic q) { quadratic_ = q; return *this; }
+SceneBuilder& SceneBuilder::background(Color c) { background_ = c; return *this; }
+SceneBuilder& SceneBuilder::isa(Isa i) { isa_ = i; return *this; }
+
+namespace {
+
+// Largest magnitude whose square is finite in float: a float query squares coordinate
+// differences and radii, so larger values would overflow silently (DESIGN.md §3).
+constexpr double kFloatSquareLimit = 1.8446742e19;  // ≈ sqrt(FLT_MAX)
+// Object ids travel through the kernel as T; float represents integers exactly up to 2^24.
+constexpr std::size_t kFloatMaxObjects = std::size_t(1) << 24;
+
+bool finite3(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+double max_abs(const Vec3& v) { return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z))); }
+bool valid_color(const Color& c) {
+    return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && c.r >= 0 && c.g >= 0 && c.b >= 0;
+}
+
+std::string where(std::size_t id, bool sphere) {
+    return "object " + std::to_string(id) + (sphere ? " (sphere): " : " (plane): ");
+}
+
+// The first problem with object `id`, or "" if it is valid.
+std::string check(std::size_t id, const SphereDesc& s, bool want_float) {
+    if (!finite3(s.center)) return where(id, true) + "center: must be finite";
+    if (!std::isfinite(s.radius) || !(s.radius > 0)) return where(id, true) + "radius: must be finite and > 0";
+    if (!valid_color(s.color)) return where(id, true) + "color: components must be finite and >= 0";
+    if (want_float && (max_abs(s.center) + s.radius > kFloatSquareLimit))
+        return where(id, true) + "center/radius: beyond 1.8e19, overflows float when squared (build for double only)";
+    return "";
+}
+
+std::string check(std::size_t id, const PlaneDesc& p, bool want_float) {
+    if (!finite3(p.point)) return where(id, false) + "point: must be finite";
+    if (!finite3(p.normal) || !(max_abs(p.normal) > 0)) return where(id, false) + "normal: must be non-zero and finite";
+    if (!valid_color(p.color)) return where(id, false) + "color: components must be finite and >= 0";
+    if (want_float && max_abs(p.point) > kFloatSquareLimit)
+        return where(id, false) + "point: beyond 1.8e19, overflows float when squared (build for double only)";
+    return "";
+}
+
+template <class T>
+void fill(detail::SoaArrays<T>& a, const std::vector<Scene::Impl::Object>& objects, T epsilon) {
+    for (std::size_t id = 0; id < objects.size(); ++id) {
+        const auto& o = objects[id];
+        if (o.is_sphere) {
+            const T r = T(o.sphere.radius);
+            a.cx.push_back(T(o.sphere.center.x)), a.cy.push_back(T(o.sphere.center.y)), a.cz.push_back(T(o.sphere.center.z));
+            a.r.push_back(r), a.r2.push_back(r * r), a.sid.push_back(T(id));
+        } else {
+            a.px.push_back(T(o.plane.point.x)), a.py.push_back(T(o.plane.point.y)), a.pz.push_back(T(o.plane.point.z));
+            a.nx.push_back(T(o.plane.normal.x)), a.ny.push_back(T(o.plane.normal.y)), a.nz.push_back(T(o.plane.normal.z));
+            a.pid.push_back(T(id));
+        }
+    }
+    a.view = {{a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), a.cx.size()},
+              {a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(), a.nz.data(), a.pid.data(), a.px.size()},
+              epsilon};
+}
+
+}  // namespace
+
+Expected<Scene> SceneBuilder::build(Precisions p) const {
+    const bool want_float = p != Precisions::double_only;
+    if (!std::isfinite(epsilon_) || epsilon_ < 0) return Expected<Scene>::failure("epsilon: must be finite and >= 0");
+    if (!valid_color(background_)) return Expected<Scene>::failure("background: components must be finite and >= 0");
+    if (want_float && objects_.size() >= kFloatMaxObjects)
+        return Expected<Scene>::failure("objects: more than 2^24 objects cannot be answered in float (build for double only)");
+    auto isa = detail::resolve_isa(isa_);
+    if (!isa) return Expected<Scene>::failure(isa.error());
+
+    auto impl = std::make_shared<Scene::Impl>();
+    impl->objects.reserve(objects_.size());
+    for (std::size_t id = 0; id < objects_.size(); ++id) {
+        const Object& o = objects_[id];
+        const std::string err = o.is_sphere ? check(id, o.sphere, want_float) : check(id, o.plane, want_float);
+        if (!err.empty()) return Expected<Scene>::failure(err);
+        Scene::Impl::Object rec{o.is_sphere, o.sphere, o.plane};
+        if (!o.is_sphere) {
+            // Scale by the largest component first so that |n|² cannot overflow or underflow.
+            const double m = max_abs(o.plane.normal);
+            const Vec3 n{o.plane.normal.x / m, o.plane.normal.y / m, o.plane.normal.z / m};
+            const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+            rec.plane.normal = {n.x / len, n.y / len, n.z / len};
+        }
+        (o.is_sphere ? impl->spheres : impl->planes) += 1;
+        impl->objects.push_back(rec);
+    }
+    impl->background = background_;
+    impl->epsilon = epsilon_;
+    impl->quadratic = quadratic_;
+    impl->isa = isa.value();
+    impl->has_float = want_float;
+    impl->has_double = p != Precisions::float_only;
+    impl->variant = (impl->spheres ? detail::kSpheres : 0u) | (impl->planes ? detail::kPlanes : 0u) |
+                    (quadratic_ == Quadratic::textbook ? detail::kTextbook : 0u);
+    impl->kernels = detail::kernels_for_isa(impl->isa);
+    if (impl->has_float) fill(impl->f32, impl->objects, float(epsilon_));
+    if (impl->has_double) fill(impl->f64, impl->objects, epsilon_);
+    return Scene(std::move(impl));
+}
+
+}  // namespace lanecast

@@ -1,0 +1,62 @@
+#pragma once
+// What a built scene holds: the descriptions (double, id order), the hot SoA arrays in float
+// and double (colours kept apart), and the kernels chosen for it at build time.
+#include "aligned_vector.hpp"
+#include "kernel_set.hpp"
+
+#include <lanecast/scene.hpp>
+
+namespace lanecast {
+
+namespace detail {
+
+/// One precision's hot arrays. Spheres: cx cy cz r r² id; planes: px py pz nx ny nz id.
+template <class T>
+struct SoaArrays {
+    AlignedVector<T> cx, cy, cz, r, r2, sid;
+    AlignedVector<T> px, py, pz, nx, ny, nz, pid;
+    SceneView<T> view{};  ///< pointers into the arrays above (set once, at build)
+};
+
+}  // namespace detail
+
+struct Scene::Impl {
+    struct Object {
+        bool is_sphere;
+        SphereDesc sphere;  ///< valid when is_sphere
+        PlaneDesc plane;    ///< valid otherwise; normal normalized
+    };
+    std::vector<Object> objects;  ///< id order
+    std::size_t spheres = 0, planes = 0;
+    Color background{};
+    double epsilon = 1e-6;
+    Quadratic quadratic = Quadratic::stable;
+    Isa isa = Isa::sse4_2;
+    bool has_float = false, has_double = false;
+    unsigned variant = 0;  ///< detail::Feature bits
+    detail::KernelSet kernels{};
+    detail::SoaArrays<float> f32;
+    detail::SoaArrays<double> f64;
+
+    template <class T>
+    const detail::SoaArrays<T>& soa() const noexcept {
+        if constexpr (sizeof(T) == sizeof(float)) return f32; else return f64;
+    }
+    template <class T>
+    const detail::KernelsFor<T>& kernels_for() const noexcept {
+        if constexpr (sizeof(T) == sizeof(float)) return kernels.f32; else return kernels.f64;
+    }
+    template <class T>
+    bool supports() const noexcept {
+        if constexpr (sizeof(T) == sizeof(float)) return has_float; else return has_double;
+    }
+};
+
+namespace detail {
+/// Resolves `requested` (honouring LANECAST_ISA for Isa::best) to an ISA this CPU runs,
+/// or fails with a message.
+Expected<Isa> resolve_isa(Isa requested);
+KernelSet kernels_for_isa(Isa isa) noexcept;
+}  // namespace detail
+
+}  // namespace lanecast

@@ -1,0 +1,26 @@
+find_package(PNG REQUIRED)
+
+# Unit tests of the scene-file library (parsing, built-ins, CSV, atomic output, PNG).
+lanecast_add_test(scenefile_test
+  scene_file_test.cpp
+  builtin_scenes_test.cpp
+  rays_csv_test.cpp
+  atomic_file_test.cpp
+  png_writer_test.cpp
+  temp_dir.cpp
+  png_read.cpp)
+target_link_libraries(scenefile_test PRIVATE lanecast::scenefile PNG::PNG)
+
+# End-to-end tests that run the built `lanecast` binary in a temporary directory.
+if(TARGET lanecast)
+  lanecast_add_test(cli_test
+    cli_render_test.cpp
+    cli_cast_test.cpp
+    cli_errors_test.cpp
+    cli_run.cpp
+    temp_dir.cpp
+    png_read.cpp)
+  target_link_libraries(cli_test PRIVATE PNG::PNG)
+  target_compile_definitions(cli_test PRIVATE LANECAST_EXE="$<TARGET_FILE:lanecast>")
+  add_dependencies(cli_test lanecast)
+endif()
