@@ -1,7 +1,9 @@
 // The display pipeline of sec. 3.8: tone mapping, gamma correction, integer mapping.
-#include <lanecast/render.hpp>
+#include "display_map.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <cmath>
 
 namespace lanecast {
@@ -20,16 +22,29 @@ std::uint8_t to_byte(float c) { return std::uint8_t(std::clamp(int(c * 255.0f), 
 
 }  // namespace
 
+namespace detail {
+std::array<std::uint8_t, 3> display_bytes(Color c, double gamma, ToneMap tone) {
+    Color v = tone_map(c, tone);
+    if (gamma != 1.0) {
+        const auto inv_gamma = float(1.0 / gamma);
+        v = {std::pow(v.r, inv_gamma), std::pow(v.g, inv_gamma), std::pow(v.b, inv_gamma)};
+    }
+    return {to_byte(v.r), to_byte(v.g), to_byte(v.b)};
+}
+}  // namespace detail
+
 Image8 display(const Frame& f, double gamma, ToneMap tone) {
     Image8 img{f.hres, f.vres, std::vector<std::uint8_t>(std::size_t(f.hres) * std::size_t(f.vres) * 3)};
-    const auto inv_gamma = float(1.0 / gamma);
+    auto map = [&](Color c) { return detail::display_bytes(c, gamma, tone); };
+    // Flat-coloured images are runs of equal colours: map a colour once per run.
+    Color last = f.rgb.empty() ? Color{} : f.rgb[0];
+    std::array<std::uint8_t, 3> bytes = map(last);
     for (int r = 0; r < f.vres; ++r) {
-        const std::size_t src = std::size_t(r) * std::size_t(f.hres);
+        const Color* src = f.rgb.data() + std::size_t(r) * std::size_t(f.hres);
         std::uint8_t* dst = img.rgb.data() + std::size_t(f.vres - 1 - r) * std::size_t(f.hres) * 3;
         for (int c = 0; c < f.hres; ++c) {
-            Color v = tone_map(f.rgb[src + std::size_t(c)], tone);
-            if (gamma != 1.0) v = {std::pow(v.r, inv_gamma), std::pow(v.g, inv_gamma), std::pow(v.b, inv_gamma)};
-            dst[3 * c] = to_byte(v.r), dst[3 * c + 1] = to_byte(v.g), dst[3 * c + 2] = to_byte(v.b);
+            if (!(src[c] == last)) last = src[c], bytes = map(last);
+            std::memcpy(dst + 3 * c, bytes.data(), 3);
         }
     }
     return img;

@@ -59,7 +59,8 @@ struct TileSpheres {
         std::sort(order.begin(), order.end(), [&](std::uint32_t p, std::uint32_t q) {
             return v.lower[p] < v.lower[q] || (v.lower[p] == v.lower[q] && p < q);
         });
-        for (auto* vec : {&cx, &cy, &fz, &r2, &lower, &id}) vec->resize(order.size());
+        if (cx.size() < order.size())
+            for (auto* vec : {&cx, &cy, &fz, &r2, &lower, &id}) vec->resize(2 * order.size());
         for (std::size_t k = 0; k < order.size(); ++k) {
             const std::uint32_t i = order[k];
             cx[k] = a.cx[i], cy[k] = a.cy[i], fz[k] = v.fz[i], r2[k] = a.r2[i], lower[k] = v.lower[i], id[k] = a.sid[i];
@@ -68,7 +69,7 @@ struct TileSpheres {
 };
 
 template <class T>
-void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int threads, Frame& f) {
+void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int threads, const HitTargets& out) {
     const SoaArrays<T>& a = m.soa<T>();
     const KernelsFor<T>& k = m.kernels_for<T>();
     const TileGrid g{vp.hres, vp.vres, kTileCols, kTileRows, (vp.hres + kTileCols - 1) / kTileCols,
@@ -81,12 +82,12 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
         bin_spheres(g, rects, bins);
     }
     const int tiles = g.nx * g.ny;
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (threads > 1)
     {
         TileSpheres<T> local;
         OrthoTile<T> tl{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data(),
                         a.cx.size(), binning, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
-                        vp.hres, vp.vres, 0, 0, 0, 0, f.t.data(), f.id.data()};
+                        vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
 #pragma omp for schedule(dynamic, 4)
         for (int t = 0; t < tiles; ++t) {
             const int tx = t % g.nx, ty = t / g.nx;
@@ -103,10 +104,10 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
 }
 
 template <class T>
-void render_rows_coherent(const Scene::Impl& m, const ViewPlane& vp, int threads, Frame& f) {
+void render_rows_coherent(const Scene::Impl& m, const ViewPlane& vp, int threads, const HitTargets& out) {
     const KernelsFor<T>& k = m.kernels_for<T>();
     const T s = T(vp.pixel_size);
-#pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
     for (int r = 0; r < vp.vres; ++r) {
         CoherentPacket<T> p{};
         HitPacket<T> h;
@@ -120,8 +121,12 @@ void render_rows_coherent(const Scene::Impl& m, const ViewPlane& vp, int threads
             k.coherent[m.variant](m.soa<T>().view, p, h, lanes_first(n));
             for (int l = 0; l < n; ++l) {
                 const std::size_t px = std::size_t(r) * std::size_t(vp.hres) + std::size_t(c0 + l);
-                f.t[px] = double(h.t[l]);
-                f.id[px] = h.id[l];
+                if (out.t != nullptr) out.t[px] = double(h.t[l]);
+                if (out.id != nullptr) out.id[px] = h.id[l];
+                if (out.rgb8 != nullptr) {
+                    const std::size_t png = (std::size_t(vp.vres - 1 - r) * std::size_t(vp.hres) + std::size_t(c0 + l)) * 3;
+                    for (int ch = 0; ch < 3; ++ch) out.rgb8[png + std::size_t(ch)] = out.palette8[4 * std::size_t(h.id[l] + 1) + std::size_t(ch)];
+                }
             }
         }
     }
@@ -130,14 +135,14 @@ void render_rows_coherent(const Scene::Impl& m, const ViewPlane& vp, int threads
 }  // namespace
 
 template <class T>
-void render_hits(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt, int threads, Frame& f) {
+void render_hits(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt, int threads, const HitTargets& out) {
     if (m.quadratic == Quadratic::stable)
-        render_tiles<T>(m, vp, opt.binning, threads, f);
+        render_tiles<T>(m, vp, opt.binning, threads, out);
     else
-        render_rows_coherent<T>(m, vp, threads, f);
+        render_rows_coherent<T>(m, vp, threads, out);
 }
 
-template void render_hits<float>(const Scene::Impl&, const ViewPlane&, const RenderOptions&, int, Frame&);
-template void render_hits<double>(const Scene::Impl&, const ViewPlane&, const RenderOptions&, int, Frame&);
+template void render_hits<float>(const Scene::Impl&, const ViewPlane&, const RenderOptions&, int, const HitTargets&);
+template void render_hits<double>(const Scene::Impl&, const ViewPlane&, const RenderOptions&, int, const HitTargets&);
 
 }  // namespace lanecast::detail

@@ -24,9 +24,13 @@ struct OrthoTile {
     const T *xs, *ys;
     int hres, vres;
     int c0, r0, w, h;  ///< the tile: columns [c0, c0+w), rows [r0, r0+h); w ≤ 8
-    // Frame-wide outputs, row-major with stride hres (row 0 = bottom).
+    // Frame-wide outputs, row-major with stride hres (row 0 = bottom); either may be null.
     double* t_out;
     std::int32_t* id_out;
+    // Display bytes: when set, pixel (r, c) gets the 3 bytes at palette8 + 4 (id + 1)
+    // (4-byte entries), at PNG row vres − 1 − r.
+    const std::uint8_t* palette8;
+    std::uint8_t* rgb8_out;
 };
 
 }  // namespace lanecast::detail

@@ -1,5 +1,6 @@
 // lanecast::render: validates the view, runs the hit pass, then the tracer turns hits into colours.
 #include "ortho_render.hpp"
+#include "display_map.hpp"
 #include "tracers.hpp"
 
 #include <omp.h>
@@ -34,11 +35,40 @@ Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const 
     const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
     frame.hres = vp.hres, frame.vres = vp.vres;
     frame.id.resize(n), frame.t.resize(n), frame.rgb.resize(n);
+    const detail::HitTargets out{frame.t.data(), frame.id.data(), nullptr, nullptr};
     if (f32)
-        detail::render_hits<float>(m, vp, opt, threads, frame);
+        detail::render_hits<float>(m, vp, opt, threads, out);
     else
-        detail::render_hits<double>(m, vp, opt, threads, frame);
+        detail::render_hits<double>(m, vp, opt, threads, out);
     detail::shade(m, vp, opt.tracer, threads, frame);
+    return Status::ok;
+}
+
+Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, ToneMap tone) {
+    if (opt.tracer != Tracer::colour) {
+        Frame frame;
+        if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok) return s;
+        image = display(frame, vp.gamma, tone);
+        return Status::ok;
+    }
+    if (!check_view(vp).empty() || opt.threads < 0) return Status::invalid_argument;
+    const Scene::Impl& m = scene.impl();
+    const bool f32 = opt.precision == Precision::f32;
+    if (f32 ? !m.has_float : !m.has_double) return Status::unsupported_precision;
+    const int threads = opt.threads > 0 ? opt.threads : omp_get_num_procs();
+    // Tone mapping and gamma act on each colour alone: map the palette, not the pixels.
+    std::vector<std::uint8_t> palette8(4 * m.palette.size());
+    for (std::size_t i = 0; i < m.palette.size(); ++i) {
+        const auto b = detail::display_bytes(m.palette[i], vp.gamma, tone);
+        std::copy(b.begin(), b.end(), palette8.begin() + std::ptrdiff_t(4 * i));
+    }
+    image.width = vp.hres, image.height = vp.vres;
+    image.rgb.resize(std::size_t(vp.hres) * std::size_t(vp.vres) * 3);
+    const detail::HitTargets out{nullptr, nullptr, palette8.data(), image.rgb.data()};
+    if (f32)
+        detail::render_hits<float>(m, vp, opt, threads, out);
+    else
+        detail::render_hits<double>(m, vp, opt, threads, out);
     return Status::ok;
 }
 

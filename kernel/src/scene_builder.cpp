@@ -99,6 +99,8 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
         impl->objects.push_back(rec);
     }
     impl->background = background_;
+    impl->palette.push_back(background_);
+    for (const auto& rec : impl->objects) impl->palette.push_back(rec.is_sphere ? rec.sphere.color : rec.plane.color);
     impl->epsilon = epsilon_;
     impl->quadratic = quadratic_;
     impl->isa = isa.value();

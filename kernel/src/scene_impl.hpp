@@ -27,6 +27,7 @@ struct Scene::Impl {
         PlaneDesc plane;    ///< valid otherwise; normal normalized
     };
     std::vector<Object> objects;  ///< id order
+    std::vector<Color> palette;   ///< [0] background, [id + 1] object id's colour
     std::size_t spheres = 0, planes = 0;
     Color background{};
     double epsilon = 1e-6;

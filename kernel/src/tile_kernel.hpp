@@ -7,9 +7,55 @@
 // fz − r (√Δ ≤ r in rounded arithmetic too, since Δ ≤ fl(r²) and sqrt(fl(r²)) = r).
 #include "ortho_solve.hpp"
 
+#include <cstring>
+
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
+
+/// Writes one vector's lanes (`bits`) to the frame: lane l is pixel (r0 + r + l / BW,
+/// c0 + c + l % BW). Runs of 8 contiguous pixels are written with plain loops the compiler
+/// vectorizes (widening float t to double).
+template <class T, class Arch>
+inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typename Simd<T, Arch>::B t,
+                        typename Simd<T, Arch>::B id) noexcept {
+    constexpr int W = Simd<T, Arch>::W;
+    constexpr int BW = W >= 8 ? 8 : W;
+    alignas(64) T ts[W], ids[W];
+    t.store_aligned(ts);
+    id.store_aligned(ids);
+    for (int row = 0; row < W / BW; ++row) {
+        const unsigned run = (bits >> (row * BW)) & ((1u << BW) - 1u);
+        if (run == 0) continue;
+        const int y = tl.r0 + r + row, x = tl.c0 + c;
+        const std::size_t px = std::size_t(y) * std::size_t(tl.hres) + std::size_t(x);
+        const bool whole = run == (1u << BW) - 1u;
+        if (tl.t_out != nullptr) {
+            if (whole)
+                for (int l = 0; l < BW; ++l) tl.t_out[px + std::size_t(l)] = double(ts[row * BW + l]);
+            else
+                for (int l = 0; l < BW; ++l)
+                    if ((run >> l) & 1u) tl.t_out[px + std::size_t(l)] = double(ts[row * BW + l]);
+        }
+        if (tl.id_out != nullptr)
+            for (int l = 0; l < BW; ++l)
+                if ((run >> l) & 1u) tl.id_out[px + std::size_t(l)] = std::int32_t(ids[row * BW + l]);
+        if (tl.rgb8_out != nullptr) {
+            std::uint8_t* dst = tl.rgb8_out + (std::size_t(tl.vres - 1 - y) * std::size_t(tl.hres) + std::size_t(x)) * 3;
+            // palette8 has 4 bytes per entry (the 4th is padding): a whole run is written with
+            // overlapping 4-byte stores, each overwritten by the next pixel's, the last with 3.
+            if (whole) {
+                for (int l = 0; l + 1 < BW; ++l)
+                    std::memcpy(dst + 3 * l, tl.palette8 + 4 * std::size_t(std::int32_t(ids[row * BW + l]) + 1), 4);
+                std::memcpy(dst + 3 * (BW - 1), tl.palette8 + 4 * std::size_t(std::int32_t(ids[row * BW + BW - 1]) + 1), 3);
+            } else {
+                for (int l = 0; l < BW; ++l)
+                    if ((run >> l) & 1u)
+                        std::memcpy(dst + 3 * l, tl.palette8 + 4 * std::size_t(std::int32_t(ids[row * BW + l]) + 1), 3);
+            }
+        }
+    }
+}
 
 template <class T, class Arch, bool Planes>
 void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
@@ -20,8 +66,10 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
     constexpr int BW = W >= 8 ? 8 : W;  // columns per vector
     constexpr int BH = W / BW;          // rows per vector
     constexpr int NSUB = 8 / BW;        // vectors per tile row
+    constexpr unsigned kFull = (1u << W) - 1u;
     const B eps(tl.epsilon), zw(tl.zw), zero(T(0)), minus_one(T(-1));
 
+    // Per tile: the x of each lane and which columns exist; rows only change y.
     B xv[NSUB];
     unsigned colbits[NSUB];
     for (int k = 0; k < NSUB; ++k) {
@@ -34,20 +82,18 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
         }
         xv[k] = B::load_aligned(xa);
     }
+    const M upper = S::lanes(BH > 1 ? ~0u << BW : 0u, 0);  // lanes of a vector's second row
+    const M all = S::lanes(~0u, 0);
     for (int r = 0; r < tl.h; r += BH) {
-        alignas(64) T ya[W];
-        unsigned rowbits = 0;
-        for (int l = 0; l < W; ++l) {
-            const int row = r + l / BW;
-            ya[l] = tl.ys[tl.r0 + row];  // ys is padded to a multiple of the tile height
-            if (row < tl.h) rowbits |= 1u << l;
-        }
-        const B yv = B::load_aligned(ya);
+        const bool second_row = BH > 1 && r + 1 < tl.h;
+        const B yv = BH > 1 ? xsimd::select(upper, B(tl.ys[tl.r0 + r + 1]), B(tl.ys[tl.r0 + r])) : B(tl.ys[tl.r0 + r]);
+        const unsigned rowbits = BH == 1 || second_row ? ~0u : (1u << BW) - 1u;
         for (int k = 0; k < NSUB; ++k) {
-            const unsigned bits = colbits[k] & rowbits;
-            const M active = S::lanes(bits, 0);
+            const unsigned bits = colbits[k] & rowbits & kFull;
+            const bool full = bits == kFull;
+            const M active = full ? all : S::lanes(bits, 0);
             // Inactive lanes start at −inf: they never commit and never hold up the early exit.
-            B best_t = xsimd::select(active, S::inf(), -S::inf()), best_id = minus_one;
+            B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = minus_one;
             if constexpr (Planes) {
                 const RayLanes<T, Arch> ray{xv[k], yv, zw, zero, zero, minus_one, B(T(1)), B(T(1)), active};
                 planes_nearest<T, Arch>(tl.planes, ray, eps, best_t, best_id);
@@ -59,16 +105,7 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
                 if (xsimd::none(ok)) continue;
                 S::template commit<true>(ok, t, B(tl.id[i]), best_t, best_id);
             }
-            alignas(64) T ts[W], ids[W];
-            best_t.store_aligned(ts);
-            best_id.store_aligned(ids);
-            for (int l = 0; l < W; ++l) {
-                if (((bits >> l) & 1u) == 0) continue;
-                const std::size_t px = std::size_t(tl.r0 + r + l / BW) * std::size_t(tl.hres) +
-                                       std::size_t(tl.c0 + k * BW + l % BW);
-                tl.t_out[px] = double(ts[l]);
-                tl.id_out[px] = std::int32_t(ids[l]);
-            }
+            store_block<T, Arch>(tl, r, k * BW, bits, best_t, best_id);
         }
     }
 }

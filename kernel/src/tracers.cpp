@@ -42,12 +42,19 @@ Color normal_color(const Scene::Impl& m, const ViewPlane& vp, int r, int c, int 
 }  // namespace
 
 void shade(const Scene::Impl& m, const ViewPlane& vp, Tracer tracer, int threads, Frame& f) {
+    if (tracer == Tracer::colour) {  // the common case: one table lookup per pixel
+        const Color* palette = m.palette.data();
+        const std::size_t n = f.id.size();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+        for (std::size_t i = 0; i < n; ++i) f.rgb[i] = palette[f.id[i] + 1];
+        return;
+    }
     double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
     if (tracer == Tracer::depth)
         for (std::size_t i = 0; i < f.id.size(); ++i)
             if (f.id[i] >= 0) tmin = std::min(tmin, f.t[i]), tmax = std::max(tmax, f.t[i]);
     const double span = tmax > tmin ? tmax - tmin : 1;
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (int r = 0; r < f.vres; ++r) {
         for (int c = 0; c < f.hres; ++c) {
             const std::size_t px = std::size_t(r) * std::size_t(f.hres) + std::size_t(c);
@@ -57,11 +64,7 @@ void shade(const Scene::Impl& m, const ViewPlane& vp, Tracer tracer, int threads
                 continue;
             }
             switch (tracer) {
-                case Tracer::colour: {
-                    const auto& o = m.objects[std::size_t(id)];
-                    f.rgb[px] = o.is_sphere ? o.sphere.color : o.plane.color;
-                    break;
-                }
+                case Tracer::colour: break;  // handled above
                 case Tracer::depth: {
                     const auto g = float(1 - 0.9 * (f.t[px] - tmin) / span);  // near white, far 10% grey
                     f.rgb[px] = {g, g, g};

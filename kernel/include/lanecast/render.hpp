@@ -60,6 +60,13 @@ struct Image8 {
 [[nodiscard]] Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp,
                                  const RenderOptions& opt = {});
 
+/// Renders straight to display bytes: for the colour tracer the hit pass writes each pixel's
+/// tone-mapped, gamma-corrected colour (mapped once per object) without a Frame — the fast path
+/// when only the picture is wanted. Other tracers go through render_into and display.
+/// Equal to display(render(...), vp.gamma, tone) byte for byte.
+[[nodiscard]] Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp,
+                                  const RenderOptions& opt = {}, ToneMap tone = ToneMap::max_to_one);
+
 /// Tone map, gamma (when != 1), then c ↦ (int)(255 c) per component; rows flipped to top first.
 [[nodiscard]] Image8 display(const Frame& frame, double gamma, ToneMap tone = ToneMap::max_to_one);
 
