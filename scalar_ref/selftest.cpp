@@ -13,10 +13,10 @@ template <class Real>
 struct Case {
     scalar_ref::World<Real> w;
     std::string name;
+    Quadratic quad;
 
-    Case(Quadratic q, const std::string& what) : name(std::string(type_name<Real>()) + "/" + quad_name(q) + ": " + what) {
-        quad = q;
-    }
+    Case(Quadratic q, const std::string& what)
+        : name(std::string(type_name<Real>()) + "/" + quad_name(q) + ": " + what), quad(q) {}
     void sphere(Real cx, Real cy, Real cz, Real r, scalar_ref::RGBColor c = scalar_ref::white) {
         w.add_sphere({cx, cy, cz}, r, c, quad);
     }
@@ -33,7 +33,6 @@ struct Case {
               name + ": expected id " + std::to_string(id) + " t " + str(t) + ", got id " +
                   std::to_string(s.object_id) + " t " + str(s.t));
     }
-    Quadratic quad = Quadratic::stable;
 };
 
 template <class Real>
@@ -84,7 +83,25 @@ void cases(Quadratic q) {
         k.expect_miss(k.cast(0, 1, 0, 1, 0, 0));
         k.expect_miss(k.cast(0, 0, 0, 1, 0, 0));
         k.expect_miss(k.cast(0, -1, 0, 0, 0, 1));
-        k.expect_hit(k.cast(0, 5, 0, 0, -2, 0), 0, Real(2.5));
+        const auto s = k.cast(1, 5, 2, 0, -2, 0);
+        k.expect_hit(s, 0, Real(2.5));
+        check(s.normal == scalar_ref::Normal<Real>(0, 1, 0) && s.local_hit_point == scalar_ref::Point3D<Real>(1, 0, 2),
+              k.name + ": plane normal and hit point");
+        // Object level (the world loop alone would mask t = +inf): parallel → false, nothing written.
+        const scalar_ref::Plane<Real> tilted({0, 0, 0}, {0, 0, 2});
+        scalar_ref::ShadeRec<Real> sr(k.w);
+        Real t = -1;
+        check(!tilted.hit(scalar_ref::Ray<Real>({0, 0, -1}, {1, 0, 0}), t, sr) && t == -1,
+              k.name + ": Plane::hit parallel (t = 2/+0 = +inf) is rejected");
+        check(tilted.hit(scalar_ref::Ray<Real>({0, 0, 1}, {0, 0, -1}), t, sr) && t == 1 &&
+                  sr.normal == scalar_ref::Normal<Real>(0, 0, 2),
+              k.name + ": Plane::hit keeps the normal as given");
+    }
+    {
+        Case<Real> k(q, "negative epsilon: the smaller root is tried first");
+        k.sphere(0, 0, 0, 1);
+        k.w.set_epsilon(Real(-10));
+        k.expect_hit(k.cast(0, 0, -2, 0, 0, -1), 0, -3);  // roots -3 and -1
     }
     {
         Case<Real> k(q, "exact tie: the lower id wins");

@@ -11,11 +11,16 @@ namespace {
 
 using scalar_ref::Quadratic;
 
-/// Machine epsilon of Real (2^-112 for __float128; FLT128_EPSILON needs the Q suffix).
+/// Machine epsilon of Real (2^-112 for __float128, whose numeric_limits strict modes lack).
 template <class Real>
 Real unit() {
-    if constexpr (std::is_same_v<Real, __float128>) return ldexpq(1, -112);
-    else return std::numeric_limits<Real>::epsilon();
+    if constexpr (std::is_same_v<Real, __float128>) {
+        __float128 u = 1;
+        for (int i = 0; i < 112; i++) u /= 2;
+        return u;
+    } else {
+        return std::numeric_limits<Real>::epsilon();
+    }
 }
 
 /// Brute force in integers: pixel (r, c) has x = X/m, y = Y/m with X = 2c − hres + 1,
@@ -42,8 +47,8 @@ void check_pixel(const scalar_ref::RenderOutput<Real>& out, int r, int c, bool h
         check(!(out.t[i] < scalar_ref::ref_infinity<Real>()), where + ": t of a miss " + str(out.t[i]));
         return;
     }
-    const __float128 t_exact = 100 - sqrtq(R * R - x * x - y * y);
-    const __float128 err = fabsq(static_cast<__float128>(out.t[i]) - t_exact);
+    const __float128 t_exact = 100 - scalar_ref::ref_sqrt(R * R - x * x - y * y);
+    const __float128 err = scalar_ref::ref_fabs(static_cast<__float128>(out.t[i]) - t_exact);
     check(err <= 8 * static_cast<__float128>(unit<Real>()) * t_exact, where + ": t " + str(out.t[i]));
 }
 

@@ -6,7 +6,14 @@
 #include <cmath>
 #include <limits>
 
+// libquadmath's header lives in GCC's private include dir, which clang does not search;
+// its two functions used here are declared directly when the header is not visible.
+#if __has_include(<quadmath.h>)
 #include <quadmath.h>
+#else
+extern "C" __float128 sqrtq(__float128) noexcept;
+extern "C" __float128 fabsq(__float128) noexcept;
+#endif
 
 namespace scalar_ref {
 

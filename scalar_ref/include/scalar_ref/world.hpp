@@ -76,7 +76,7 @@ public:
         Point3D<Real> local_hit_point;
         const int num_objects = static_cast<int>(objects.size());
         for (int j = 0; j < num_objects; j++)
-            if (objects[j]->hit(ray, t, sr) && (t <= tmin)) {
+            if (objects[j]->hit(ray, t, sr) && (t < tmin)) {
                 sr.hit_an_object = true;
                 tmin = t;
                 sr.color = objects[j]->get_color();

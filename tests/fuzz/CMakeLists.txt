@@ -1,0 +1,12 @@
+# libFuzzer targets for the two parsers that take untrusted text: scene JSON and rays CSV.
+# Built by the `fuzz` preset (clang); .ci/test runs each for a bounded time on a copy of the
+# checked-in seed corpus.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "LANECAST_BUILD_FUZZERS needs clang (libFuzzer)")
+endif()
+foreach(target fuzz_scene_json fuzz_rays_csv)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE lanecast::scenefile lanecast::kernel lanecast::warnings)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
