@@ -31,7 +31,10 @@ target_compile_features(lanecast_kernel PUBLIC cxx_std_20)
 target_include_directories(lanecast_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(lanecast_kernel PRIVATE $<BUILD_INTERFACE:xsimd> $<BUILD_INTERFACE:lanecast::warnings> OpenMP::OpenMP_CXX)
+# xsimd is header-only; take its include path alone (its target also names xtl, which it does
+# not need here and Debian does not install with it).
+target_include_directories(lanecast_kernel SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(lanecast_kernel PRIVATE $<BUILD_INTERFACE:lanecast::warnings> OpenMP::OpenMP_CXX)
 target_compile_options(lanecast_kernel PRIVATE -ffp-contract=off)
 
 include(GNUInstallDirs)

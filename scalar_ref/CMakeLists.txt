@@ -9,7 +9,7 @@ target_compile_options(lanecast_scalar_ref INTERFACE -ffp-contract=off)
 target_link_libraries(lanecast_scalar_ref INTERFACE quadmath)
 
 if(LANECAST_BUILD_TESTS)
-  # The top level enables testing after adding this directory; enable it here too so CTest sees the test.
+  # The top level enables testing before adding this directory, so CTest sees the test.
   add_executable(scalar_ref_selftest selftest.cpp selftest_render.cpp)
   target_link_libraries(scalar_ref_selftest PRIVATE lanecast::scalar_ref lanecast::warnings)
   add_test(NAME scalar_ref_selftest COMMAND scalar_ref_selftest)
