@@ -9,13 +9,15 @@ namespace lanecast::detail {
 namespace {
 
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B plane_hit(const RayLanes<T, Arch>& r, T px, T py, T pz, T nx, T ny,
-                                           T nz, typename Simd<T, Arch>::B eps,
+inline typename Simd<T, Arch>::B plane_hit(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B px,
+                                           typename Simd<T, Arch>::B py, typename Simd<T, Arch>::B pz,
+                                           typename Simd<T, Arch>::B nx, typename Simd<T, Arch>::B ny,
+                                           typename Simd<T, Arch>::B nz, typename Simd<T, Arch>::B eps,
                                            typename Simd<T, Arch>::M& ok) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const B num = (B(px) - r.ox) * B(nx) + (B(py) - r.oy) * B(ny) + (B(pz) - r.oz) * B(nz);
-    const B den = r.dx * B(nx) + r.dy * B(ny) + r.dz * B(nz);
+    const B num = (px - r.ox) * nx + (py - r.oy) * ny + (pz - r.oz) * nz;
+    const B den = r.dx * nx + r.dy * ny + r.dz * nz;
     const B t = num / den;
     ok = r.valid & S::accepted(t, eps);
     return t;

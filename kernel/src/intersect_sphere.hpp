@@ -23,19 +23,21 @@ struct RayLanes {
 /// q = 0 only when b′ = 0 and Δ = 0: the origin is the tangent point, both roots are 0 and
 /// the 0/0 = NaN produced is rejected like the root it stands for.
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B sphere_stable(const RayLanes<T, Arch>& r, T cx, T cy, T cz, T r2,
+inline typename Simd<T, Arch>::B sphere_stable(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B cx,
+                                               typename Simd<T, Arch>::B cy, typename Simd<T, Arch>::B cz,
+                                               typename Simd<T, Arch>::B r2,
                                                typename Simd<T, Arch>::B eps,
                                                typename Simd<T, Arch>::M& ok) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const B fx = r.ox - B(cx), fy = r.oy - B(cy), fz = r.oz - B(cz);
+    const B fx = r.ox - cx, fy = r.oy - cy, fz = r.oz - cz;
     const B bp = -(fx * r.dx + fy * r.dy + fz * r.dz);
     const B k = bp * r.inv_a;
     const B gx = fx + k * r.dx, gy = fy + k * r.dy, gz = fz + k * r.dz;
-    const B delta = B(r2) - (gx * gx + gy * gy + gz * gz);
+    const B delta = r2 - (gx * gx + gy * gy + gz * gz);
     ok = r.valid & (delta >= B(T(0)));
     if (xsimd::none(ok)) return B(T(0));
-    const B c = (fx * fx + fy * fy + fz * fz) - B(r2);
+    const B c = (fx * fx + fy * fy + fz * fz) - r2;
     const B sq = xsimd::sqrt(r.a * delta);
     const auto ahead = bp > B(T(0));
     const B q = bp + xsimd::select(ahead, sq, -sq);
@@ -47,14 +49,16 @@ inline typename Simd<T, Arch>::B sphere_stable(const RayLanes<T, Arch>& r, T cx,
 /// Textbook solve, the chapter's Listing 3.6: a = d·d, b = 2 f·d, c = f·f − r²,
 /// disc = b² − 4ac, t = (−b ∓ √disc)/2a (1/2a hoisted as inv_a/2, exact).
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B sphere_textbook(const RayLanes<T, Arch>& r, T cx, T cy, T cz, T r2,
+inline typename Simd<T, Arch>::B sphere_textbook(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B cx,
+                                                 typename Simd<T, Arch>::B cy, typename Simd<T, Arch>::B cz,
+                                                 typename Simd<T, Arch>::B r2,
                                                  typename Simd<T, Arch>::B eps,
                                                  typename Simd<T, Arch>::M& ok) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const B fx = r.ox - B(cx), fy = r.oy - B(cy), fz = r.oz - B(cz);
+    const B fx = r.ox - cx, fy = r.oy - cy, fz = r.oz - cz;
     const B b = B(T(2)) * (fx * r.dx + fy * r.dy + fz * r.dz);
-    const B c = (fx * fx + fy * fy + fz * fz) - B(r2);
+    const B c = (fx * fx + fy * fy + fz * fz) - r2;
     const B disc = b * b - B(T(4)) * r.a * c;
     ok = r.valid & (disc >= B(T(0)));
     if (xsimd::none(ok)) return B(T(0));

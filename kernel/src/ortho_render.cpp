@@ -25,7 +25,7 @@ ViewRays<T> view_rays(const SoaArrays<T>& a, const ViewPlane& vp, int cols, int 
     const T s = T(vp.pixel_size), zw = T(vp.zw);
     for (int c = 0; c < cols; ++c) v.xs.push_back(s * T(double(c) - 0.5 * vp.hres + 0.5));
     for (int r = 0; r < rows; ++r) v.ys.push_back(s * T(double(r) - 0.5 * vp.vres + 0.5));
-    for (std::size_t i = 0; i < a.cx.size(); ++i) {
+    for (std::size_t i = 0; i < a.view.spheres.n; ++i) {
         v.fz.push_back(zw - a.cz[i]);
         v.lower.push_back(v.fz[i] - a.r[i]);
     }
@@ -77,7 +77,7 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
     const ViewRays<T> v = view_rays(a, vp, g.nx * kTileCols, g.ny * kTileRows);
     Bins bins;
     if (binning) {
-        std::vector<DiskRect> rects(a.cx.size());
+        std::vector<DiskRect> rects(a.view.spheres.n);
         for (std::size_t i = 0; i < rects.size(); ++i) rects[i] = disk_rect(a, v, i, vp, a.view.epsilon);
         bin_spheres(g, rects, bins);
     }
@@ -86,7 +86,7 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
     {
         TileSpheres<T> local;
         OrthoTile<T> tl{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data(),
-                        a.cx.size(), binning, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
+                        a.view.spheres.n, binning, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
                         vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
 #pragma omp for schedule(dynamic, 4)
         for (int t = 0; t < tiles; ++t) {

@@ -13,12 +13,12 @@ namespace {
 /// Roots fz ∓ √Δ of one sphere for W orthographic rays with offsets fx, fy, fz (= o − c).
 template <class T, class Arch>
 inline typename Simd<T, Arch>::B ortho_sphere(typename Simd<T, Arch>::B fx, typename Simd<T, Arch>::B fy,
-                                              typename Simd<T, Arch>::B fz, T r2,
+                                              typename Simd<T, Arch>::B fz, typename Simd<T, Arch>::B r2,
                                               typename Simd<T, Arch>::B eps,
                                               typename Simd<T, Arch>::M& ok) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const B delta = B(r2) - (fx * fx + fy * fy);
+    const B delta = r2 - (fx * fx + fy * fy);
     ok = ok & (delta >= B(T(0)));
     if (xsimd::none(ok)) return B(T(0));
     const B sq = xsimd::sqrt(delta);
@@ -26,23 +26,24 @@ inline typename Simd<T, Arch>::B ortho_sphere(typename Simd<T, Arch>::B fx, type
 }
 
 /// All objects in id order for orthographic rays `r` (direction (0, 0, −1)).
-template <class T, class Arch, unsigned F>
+template <class T, class Arch, unsigned F, bool Paired = false>
 inline void ortho_traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r,
                            typename Simd<T, Arch>::B& best_t, typename Simd<T, Arch>::B& best_id) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
+    using G = Fetch<T, Arch, Paired>;
     const B eps(s.epsilon);
     if constexpr ((F & kSpheres) != 0) {
         const SphereView<T>& sp = s.spheres;
-        for (std::size_t i = 0; i < sp.n; ++i) {
+        for (std::size_t i = 0; i < sp.n; i += G::step) {
             auto ok = r.valid;
-            const B t = ortho_sphere<T, Arch>(r.ox - B(sp.cx[i]), r.oy - B(sp.cy[i]), r.oz - B(sp.cz[i]),
-                                              sp.r2[i], eps, ok);
+            const B t = ortho_sphere<T, Arch>(r.ox - G::at(sp.cx, i), r.oy - G::at(sp.cy, i), r.oz - G::at(sp.cz, i),
+                                              G::at(sp.r2, i), eps, ok);
             if (xsimd::none(ok)) continue;
-            S::template commit<false>(ok, t, B(sp.id[i]), best_t, best_id);
+            S::template commit<false>(ok, t, G::at(sp.id, i), best_t, best_id);
         }
     }
-    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch>(s.planes, r, eps, best_t, best_id);
+    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, Paired>(s.planes, r, eps, best_t, best_id);
 }
 
 }  // namespace

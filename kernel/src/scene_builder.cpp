@@ -1,6 +1,7 @@
 // SceneBuilder: collects descriptions, validates them once, and freezes them into SoA arrays.
 #include "scene_impl.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -65,8 +66,20 @@ void fill(detail::SoaArrays<T>& a, const std::vector<Scene::Impl::Object>& objec
             a.pid.push_back(T(id));
         }
     }
-    a.view = {{a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), a.cx.size()},
-              {a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(), a.nz.data(), a.pid.data(), a.px.size()},
+    // Pad each array to an even count with an object that never hits (r² = −inf; a zero
+    // normal gives 0/0), so the paired kernels may read objects i and i + 1 (traverse.hpp).
+    const T inf = std::numeric_limits<T>::infinity();
+    if (a.cx.size() % 2 != 0) {
+        a.cx.push_back(0), a.cy.push_back(0), a.cz.push_back(0), a.r.push_back(0), a.r2.push_back(-inf);
+        a.sid.push_back(T(-1));
+    }
+    if (a.px.size() % 2 != 0) {
+        a.px.push_back(0), a.py.push_back(0), a.pz.push_back(0), a.nx.push_back(0), a.ny.push_back(0), a.nz.push_back(0);
+        a.pid.push_back(T(-1));
+    }
+    const std::size_t ns = objects.size() - std::size_t(std::count_if(objects.begin(), objects.end(), [](const auto& o) { return !o.is_sphere; }));
+    a.view = {{a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), ns},
+              {a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(), a.nz.data(), a.pid.data(), objects.size() - ns},
               epsilon};
 }
 
