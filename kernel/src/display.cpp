@@ -31,6 +31,15 @@ std::array<std::uint8_t, 3> display_bytes(Color c, double gamma, ToneMap tone) {
     }
     return {to_byte(v.r), to_byte(v.g), to_byte(v.b)};
 }
+std::vector<std::uint8_t> display_palette(const std::vector<Color>& palette, double gamma, ToneMap tone) {
+    std::vector<std::uint8_t> out(4 * palette.size());
+    for (std::size_t i = 0; i < palette.size(); ++i) {
+        const auto b = display_bytes(palette[i], gamma, tone);
+        std::copy(b.begin(), b.end(), out.begin() + std::ptrdiff_t(4 * i));
+    }
+    return out;
+}
+
 }  // namespace detail
 
 Image8 display(const Frame& f, double gamma, ToneMap tone) {

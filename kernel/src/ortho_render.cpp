@@ -13,78 +13,87 @@ namespace lanecast::detail {
 
 namespace {
 
+// Everything a binned render derives from the view, kept per thread between renders so that
+// a steady stream of renders allocates (and zero-fills) nothing.
 template <class T>
-struct ViewRays {
-    AlignedVector<T> xs, ys;  ///< eq. 3.10 origins per column / row, padded to whole tiles
+struct ViewWork {
+    AlignedVector<T> xs, ys;     ///< eq. 3.10 origins per column / row, padded to whole tiles
     AlignedVector<T> fz, lower;  ///< per sphere: zw − cz and fz − r
+    std::vector<float> key;      ///< per sphere: lower rounded down to float (binning's sort key)
+    std::vector<TileRect> rects;
+    BinScratch scratch;
+    TiledSpheres<T> tiled;
 };
 
 template <class T>
-ViewRays<T> view_rays(const SoaArrays<T>& a, const ViewPlane& vp, int cols, int rows) {
-    ViewRays<T> v;
+void view_rays(ViewWork<T>& v, const SoaArrays<T>& a, const ViewPlane& vp, int cols, int rows) {
     const T s = T(vp.pixel_size), zw = T(vp.zw);
-    for (int c = 0; c < cols; ++c) v.xs.push_back(s * T(double(c) - 0.5 * vp.hres + 0.5));
-    for (int r = 0; r < rows; ++r) v.ys.push_back(s * T(double(r) - 0.5 * vp.vres + 0.5));
-    for (std::size_t i = 0; i < a.view.spheres.n; ++i) {
-        v.fz.push_back(zw - a.cz[i]);
-        v.lower.push_back(v.fz[i] - a.r[i]);
-    }
-    return v;
+    v.xs.resize(std::size_t(cols)), v.ys.resize(std::size_t(rows));
+    for (int c = 0; c < cols; ++c) v.xs[std::size_t(c)] = s * T(double(c) - 0.5 * vp.hres + 0.5);
+    for (int r = 0; r < rows; ++r) v.ys[std::size_t(r)] = s * T(double(r) - 0.5 * vp.vres + 0.5);
+    const std::size_t n = a.view.spheres.n;
+    v.fz.resize(n), v.lower.resize(n);
+    for (std::size_t i = 0; i < n; ++i) v.fz[i] = zw - a.cz[i], v.lower[i] = v.fz[i] - a.r[i];
 }
 
-// Inclusive pixel rectangle of sphere i's disk, widened by a margin that covers the rounding
-// of origins and offsets in T (a few ulp of the coordinates, in pixels, plus one pixel).
-template <class T>
-DiskRect disk_rect(const SoaArrays<T>& a, const ViewRays<T>& v, std::size_t i, const ViewPlane& vp, T eps) {
-    if (!(v.fz[i] + a.r[i] > eps)) return {0, -1, 0, -1};  // behind the view plane: never hit
-    const double s = vp.pixel_size, u = std::numeric_limits<T>::epsilon();
-    const double reach = double(a.r[i]) * (1 + 8 * u);
-    const double extent = std::fabs(double(a.cx[i])) + std::fabs(double(a.cy[i])) + double(a.r[i]) +
-                          s * (vp.hres + vp.vres);
-    const double margin = 1 + 8 * u * extent / s;
-    auto lo = [&](double centre, int n) { return std::max(0.0, std::floor((centre - reach) / s + 0.5 * n - 0.5 - margin)); };
-    auto hi = [&](double centre, int n) { return std::min(n - 1.0, std::ceil((centre + reach) / s + 0.5 * n - 0.5 + margin)); };
-    return {int(lo(a.cx[i], vp.hres)), int(hi(a.cx[i], vp.hres)), int(lo(a.cy[i], vp.vres)), int(hi(a.cy[i], vp.vres))};
+// The tiles holding the pixel centres that can hit each sphere: |x − cx| and
+// |y − cy| within r plus a slack that covers the rounding, in T, of the origins (2u|x|), of
+// the centre and of the offsets (2u(|x| + |c|)) and of Δ (a few u·r²) — 32u of the extent is
+// generous. Outside it fx² + fy² > r² in rounded arithmetic too, so Δ < 0 and the unbinned
+// kernel misses. Spheres entirely behind the view plane (fz + r <= epsilon) get no rectangle.
+// floor and ceil of x clamped to [−1, n]: plain integer conversions (the baseline x86-64 build
+// has no roundsd, and libm calls per sphere cost more than the rest of the binning).
+int floor_in(double x, int n) noexcept {
+    x = std::clamp(x, -1.0, double(n));
+    const int i = int(x);
+    return double(i) > x ? i - 1 : i;
+}
+int ceil_in(double x, int n) noexcept {
+    x = std::clamp(x, -1.0, double(n));
+    const int i = int(x);
+    return double(i) < x ? i + 1 : i;
 }
 
-// The per-thread copy of one tile's spheres, front to back.
 template <class T>
-struct TileSpheres {
-    std::vector<std::uint32_t> order;
-    AlignedVector<T> cx, cy, fz, r2, lower, id;
-
-    void gather(const SoaArrays<T>& a, const ViewRays<T>& v, const std::uint32_t* first, const std::uint32_t* last) {
-        order.assign(first, last);
-        // Front to back by lower bound; equal bounds keep id order (the items are in id order).
-        std::sort(order.begin(), order.end(), [&](std::uint32_t p, std::uint32_t q) {
-            return v.lower[p] < v.lower[q] || (v.lower[p] == v.lower[q] && p < q);
-        });
-        if (cx.size() < order.size())
-            for (auto* vec : {&cx, &cy, &fz, &r2, &lower, &id}) vec->resize(2 * order.size());
-        for (std::size_t k = 0; k < order.size(); ++k) {
-            const std::uint32_t i = order[k];
-            cx[k] = a.cx[i], cy[k] = a.cy[i], fz[k] = v.fz[i], r2[k] = a.r2[i], lower[k] = v.lower[i], id[k] = a.sid[i];
-        }
+void disk_rects(ViewWork<T>& v, const SoaArrays<T>& a, const ViewPlane& vp, T eps) {
+    const std::size_t n = a.view.spheres.n;
+    const double s = vp.pixel_size, inv_s = 1 / s, u = std::numeric_limits<T>::epsilon();
+    const double window = s * (vp.hres + vp.vres), hc = 0.5 * vp.hres - 0.5, vc = 0.5 * vp.vres - 0.5;
+    v.rects.resize(n), v.key.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double cx = a.cx[i], cy = a.cy[i], r = a.r[i];
+        const double reach = r + 32 * u * (std::fabs(cx) + std::fabs(cy) + r + window);
+        // Pixel c's centre is at s(c − n/2 + 0.5): solve for c, clamp to the image.
+        const int c0 = std::max(ceil_in((cx - reach) * inv_s + hc, vp.hres), 0);
+        const int c1 = std::min(floor_in((cx + reach) * inv_s + hc, vp.hres), vp.hres - 1);
+        const int r0 = std::max(ceil_in((cy - reach) * inv_s + vc, vp.vres), 0);
+        const int r1 = std::min(floor_in((cy + reach) * inv_s + vc, vp.vres), vp.vres - 1);
+        const bool visible = v.fz[i] + a.r[i] > eps && c0 <= c1 && r0 <= r1;  // else behind the plane or outside
+        v.rects[i] = visible ? TileRect{c0 / kTileCols, c1 / kTileCols, r0 / kTileRows, r1 / kTileRows}
+                             : TileRect{0, -1, 0, -1};
+        v.key[i] = float_below(double(v.lower[i]));
     }
-};
+}
 
 template <class T>
 void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int threads, const HitTargets& out) {
+    // The calling thread's workspace; the parallel region below must use this reference (a
+    // thread_local named inside it would be each worker's own, empty, instance).
+    static thread_local ViewWork<T> workspace;
+    ViewWork<T>& v = workspace;
     const SoaArrays<T>& a = m.soa<T>();
     const KernelsFor<T>& k = m.kernels_for<T>();
-    const TileGrid g{vp.hres, vp.vres, kTileCols, kTileRows, (vp.hres + kTileCols - 1) / kTileCols,
-                     (vp.vres + kTileRows - 1) / kTileRows};
-    const ViewRays<T> v = view_rays(a, vp, g.nx * kTileCols, g.ny * kTileRows);
-    Bins bins;
+    const TileGrid g{(vp.hres + kTileCols - 1) / kTileCols, (vp.vres + kTileRows - 1) / kTileRows};
+    view_rays(v, a, vp, g.nx * kTileCols, g.ny * kTileRows);
+    TiledSpheres<T>& tiled = v.tiled;
     if (binning) {
-        std::vector<DiskRect> rects(a.view.spheres.n);
-        for (std::size_t i = 0; i < rects.size(); ++i) rects[i] = disk_rect(a, v, i, vp, a.view.epsilon);
-        bin_spheres(g, rects, bins);
+        disk_rects(v, a, vp, a.view.epsilon);
+        bin_spheres(g, BinInput<T>{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), a.sid.data(), v.key.data(),
+                                   v.rects.data(), v.rects.size()}, v.scratch, tiled);
     }
     const int tiles = g.nx * g.ny;
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-        TileSpheres<T> local;
         OrthoTile<T> tl{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data(),
                         a.view.spheres.n, binning, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
                         vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
@@ -94,9 +103,10 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
             tl.c0 = tx * kTileCols, tl.r0 = ty * kTileRows;
             tl.w = std::min(kTileCols, vp.hres - tl.c0), tl.h = std::min(kTileRows, vp.vres - tl.r0);
             if (binning) {
-                local.gather(a, v, bins.items.data() + bins.start[std::size_t(t)], bins.items.data() + bins.start[std::size_t(t) + 1]);
-                tl.cx = local.cx.data(), tl.cy = local.cy.data(), tl.fz = local.fz.data(), tl.r2 = local.r2.data();
-                tl.lower = local.lower.data(), tl.id = local.id.data(), tl.ns = local.order.size();
+                const std::size_t e = tiled.start[std::size_t(t)];
+                tl.cx = tiled.cx.data() + e, tl.cy = tiled.cy.data() + e, tl.fz = tiled.fz.data() + e;
+                tl.r2 = tiled.r2.data() + e, tl.lower = tiled.lower.data() + e, tl.id = tiled.id.data() + e;
+                tl.ns = tiled.start[std::size_t(t) + 1] - e;
             }
             k.ortho_tile[a.view.planes.n > 0 ? 1 : 0](tl);
         }

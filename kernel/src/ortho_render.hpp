@@ -1,15 +1,12 @@
 #pragma once
 // The hit pass of a render: fills frame.t and frame.id for every pixel of the view.
+#include "bins.hpp"
 #include "scene_impl.hpp"
 
 #include <lanecast/render.hpp>
 
 namespace lanecast::detail {
 
-/// Pixels per tile, chosen by measurement (README, Performance): 8 columns (one packet) by
-/// kTileRows rows.
-inline constexpr int kTileCols = 8;
-inline constexpr int kTileRows = 16;
 
 /// Where the hit pass writes, per pixel (row 0 = bottom): t and id, and/or display bytes
 /// (rgb8, PNG row order) taken from palette8 (4-byte entries per id + 1, the 4th padding).

@@ -14,7 +14,7 @@ struct OrthoTile {
     const T *cx, *cy;
     const T *fz;     ///< zw − cz: the ray's z offset from the centre (shared by every pixel)
     const T *r2;
-    const T *lower;  ///< fz − r, a lower bound of any root this sphere can return
+    const T *lower;  ///< ≤ fz − r (rounded down to float when binned): no root of the sphere is lower
     const T *id;
     std::size_t ns;
     bool early_exit;  ///< stop once no remaining sphere can beat or tie any lane's hit

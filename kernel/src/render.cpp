@@ -57,11 +57,9 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
     if (f32 ? !m.has_float : !m.has_double) return Status::unsupported_precision;
     const int threads = opt.threads > 0 ? opt.threads : omp_get_num_procs();
     // Tone mapping and gamma act on each colour alone: map the palette, not the pixels.
-    std::vector<std::uint8_t> palette8(4 * m.palette.size());
-    for (std::size_t i = 0; i < m.palette.size(); ++i) {
-        const auto b = detail::display_bytes(m.palette[i], vp.gamma, tone);
-        std::copy(b.begin(), b.end(), palette8.begin() + std::ptrdiff_t(4 * i));
-    }
+    const bool usual = vp.gamma == 1.0 && tone == ToneMap::max_to_one;
+    const std::vector<std::uint8_t> other = usual ? std::vector<std::uint8_t>{} : detail::display_palette(m.palette, vp.gamma, tone);
+    const std::vector<std::uint8_t>& palette8 = usual ? m.palette8 : other;
     image.width = vp.hres, image.height = vp.vres;
     image.rgb.resize(std::size_t(vp.hres) * std::size_t(vp.vres) * 3);
     const detail::HitTargets out{nullptr, nullptr, palette8.data(), image.rgb.data()};

@@ -1,4 +1,5 @@
 // SceneBuilder: collects descriptions, validates them once, and freezes them into SoA arrays.
+#include "display_map.hpp"
 #include "scene_impl.hpp"
 
 #include <algorithm>
@@ -114,6 +115,7 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
     impl->background = background_;
     impl->palette.push_back(background_);
     for (const auto& rec : impl->objects) impl->palette.push_back(rec.is_sphere ? rec.sphere.color : rec.plane.color);
+    impl->palette8 = detail::display_palette(impl->palette, 1.0, ToneMap::max_to_one);
     impl->epsilon = epsilon_;
     impl->quadratic = quadratic_;
     impl->isa = isa.value();

@@ -28,6 +28,9 @@ struct Scene::Impl {
     };
     std::vector<Object> objects;  ///< id order
     std::vector<Color> palette;   ///< [0] background, [id + 1] object id's colour
+    /// The palette's display bytes for gamma 1 and max-to-one (4 per entry, the 4th padding):
+    /// the common display, mapped once per scene rather than once per render.
+    std::vector<std::uint8_t> palette8;
     std::size_t spheres = 0, planes = 0;
     Color background{};
     double epsilon = 1e-6;
