@@ -51,6 +51,7 @@ void bin_spheres(const TileGrid& g, const BinInput<T>& in, BinScratch& scratch, 
     for (std::size_t k = 0; k < tiles; ++k) out.start[k + 1] += out.start[k];
     const std::size_t total = out.start[tiles];
     for (auto* v : {&out.cx, &out.cy, &out.fz, &out.r2, &out.lower, &out.id}) v->resize(total);
+    out.row0.resize(total), out.row1.resize(total);
     scratch.fill.assign(out.start.begin(), out.start.end() - 1);
     std::vector<std::uint32_t>& fill = scratch.fill;
     radix_order(in.key, in.n, scratch);
@@ -59,6 +60,7 @@ void bin_spheres(const TileGrid& g, const BinInput<T>& in, BinScratch& scratch, 
             const std::uint32_t e = fill[k]++;
             out.cx[e] = in.cx[i], out.cy[e] = in.cy[i], out.fz[e] = in.fz[i], out.r2[e] = in.r2[i];
             out.lower[e] = T(in.key[i]), out.id[e] = in.id[i];
+            out.row0[e] = in.rect[i].row0, out.row1[e] = in.rect[i].row1;
         });
     }
 }

@@ -22,9 +22,10 @@ struct TileGrid {
     int nx, ny;  ///< tiles across and up
 };
 
-/// The tiles a sphere's projected disk can reach, inclusive (empty: tx0 > tx1).
+/// The tiles a sphere's projected disk can reach, inclusive (empty: tx0 > tx1), and its pixel rows.
 struct TileRect {
     int tx0, tx1, ty0, ty1;
+    std::int32_t row0, row1;
 };
 
 /// Every tile's spheres, concatenated: tile k owns entries [start[k], start[k + 1]).
@@ -32,6 +33,7 @@ template <class T>
 struct TiledSpheres {
     std::vector<std::uint32_t> start;
     AlignedVector<T> cx, cy, fz, r2, lower, id;
+    std::vector<std::int32_t> row0, row1;
 };
 
 /// Per-sphere inputs of the binning, all of length n.

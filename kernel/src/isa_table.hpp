@@ -16,8 +16,10 @@ KernelsFor<T> make_kernels(std::integer_sequence<unsigned, F...>) noexcept {
     ((k.packet[F] = &packet_kernel<T, PA, F>), ...);
     ((k.coherent[F] = &coherent_kernel<T, PA, F>), ...);
     ((k.stream[F] = &stream_kernel<T, WA, F>), ...);
-    k.ortho_tile[0] = &ortho_tile_kernel<T, WA, false>;
-    k.ortho_tile[1] = &ortho_tile_kernel<T, WA, true>;
+    k.ortho_tile[0][0] = &ortho_tile_kernel<T, WA, false, false>;
+    k.ortho_tile[0][1] = &ortho_tile_kernel<T, WA, false, true>;
+    k.ortho_tile[1][0] = &ortho_tile_kernel<T, WA, true, false>;
+    k.ortho_tile[1][1] = &ortho_tile_kernel<T, WA, true, true>;
     k.lanes = Simd<T, WA>::W;
     return k;
 }

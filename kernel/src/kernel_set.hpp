@@ -31,7 +31,7 @@ struct KernelsFor {
     CoherentFn<T> coherent[kVariantCount];
     StreamFn<T> stream[kVariantCount];
     /// Orthographic rays d = (0, 0, −1), stable formulation, spheres in the tile's order.
-    TileFn<T> ortho_tile[2];  ///< [has planes]
+    TileFn<T> ortho_tile[2][2];  ///< [has planes][binned]
     int lanes;                ///< rays per vector in the tile kernel
 };
 

@@ -69,8 +69,8 @@ void disk_rects(ViewWork<T>& v, const SoaArrays<T>& a, const ViewPlane& vp, T ep
         const int r0 = std::max(ceil_in((cy - reach) * inv_s + vc, vp.vres), 0);
         const int r1 = std::min(floor_in((cy + reach) * inv_s + vc, vp.vres), vp.vres - 1);
         const bool visible = v.fz[i] + a.r[i] > eps && c0 <= c1 && r0 <= r1;  // else behind the plane or outside
-        v.rects[i] = visible ? TileRect{c0 / kTileCols, c1 / kTileCols, r0 / kTileRows, r1 / kTileRows}
-                             : TileRect{0, -1, 0, -1};
+        v.rects[i] = visible ? TileRect{c0 / kTileCols, c1 / kTileCols, r0 / kTileRows, r1 / kTileRows, r0, r1}
+                             : TileRect{0, -1, 0, -1, 0, -1};
         v.key[i] = float_below(double(v.lower[i]));
     }
 }
@@ -95,7 +95,7 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         OrthoTile<T> tl{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data(),
-                        a.view.spheres.n, binning, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
+                        nullptr, nullptr, a.view.spheres.n, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
                         vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
 #pragma omp for schedule(dynamic, 4)
         for (int t = 0; t < tiles; ++t) {
@@ -106,9 +106,10 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
                 const std::size_t e = tiled.start[std::size_t(t)];
                 tl.cx = tiled.cx.data() + e, tl.cy = tiled.cy.data() + e, tl.fz = tiled.fz.data() + e;
                 tl.r2 = tiled.r2.data() + e, tl.lower = tiled.lower.data() + e, tl.id = tiled.id.data() + e;
+                tl.row0 = tiled.row0.data() + e, tl.row1 = tiled.row1.data() + e;
                 tl.ns = tiled.start[std::size_t(t) + 1] - e;
             }
-            k.ortho_tile[a.view.planes.n > 0 ? 1 : 0](tl);
+            k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0](tl);
         }
     }
 }

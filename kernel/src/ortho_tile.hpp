@@ -10,14 +10,14 @@ namespace lanecast::detail {
 
 template <class T>
 struct OrthoTile {
-    // Spheres, front to back by `lower` (ties by id) when `early_exit`, else by id.
+    // Spheres: binned, the tile's own run, front to back by `lower`; unbinned, all, by id.
     const T *cx, *cy;
     const T *fz;     ///< zw − cz: the ray's z offset from the centre (shared by every pixel)
     const T *r2;
     const T *lower;  ///< ≤ fz − r (rounded down to float when binned): no root of the sphere is lower
     const T *id;
+    const std::int32_t *row0, *row1;  ///< binned: the pixel rows the sphere's disk can reach
     std::size_t ns;
-    bool early_exit;  ///< stop once no remaining sphere can beat or tie any lane's hit
     PlaneView<T> planes;
     T epsilon, zw;
     // Pixel origins x per column and y per row of the whole frame (eq. 3.10).

@@ -57,7 +57,9 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
     }
 }
 
-template <class T, class Arch, bool Planes>
+/// `Binned`: the tile's spheres are front to back, so the loop stops once every lane's hit is
+/// nearer than the next lower bound, and it skips spheres whose disk misses the vector's rows.
+template <class T, class Arch, bool Planes, bool Binned>
 void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
@@ -98,8 +100,12 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
                 const RayLanes<T, Arch> ray{xv[k], yv, zw, zero, zero, minus_one, B(T(1)), B(T(1)), active};
                 planes_nearest<T, Arch>(tl.planes, ray, eps, best_t, best_id);
             }
+            const int row_lo = tl.r0 + r, row_hi = row_lo + BH - 1;
             for (std::size_t i = 0; i < tl.ns; ++i) {
-                if (tl.early_exit && xsimd::all(best_t < B(tl.lower[i]))) break;
+                if constexpr (Binned) {
+                    if (xsimd::all(best_t < B(tl.lower[i]))) break;
+                    if (row_hi < tl.row0[i] || row_lo > tl.row1[i]) continue;
+                }
                 M ok = active;
                 const B t = ortho_sphere<T, Arch>(xv[k] - B(tl.cx[i]), yv - B(tl.cy[i]), B(tl.fz[i]), tl.r2[i], eps, ok);
                 if (xsimd::none(ok)) continue;
