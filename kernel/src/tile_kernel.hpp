@@ -21,37 +21,49 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
                         typename Simd<T, Arch>::B id) noexcept {
     constexpr int W = Simd<T, Arch>::W;
     constexpr int BW = W >= 8 ? 8 : W;
-    alignas(64) T ts[W], ids[W];
+    alignas(64) T ts[W];
+    alignas(64) std::int32_t ids[W];
     t.store_aligned(ts);
-    id.store_aligned(ids);
+    if constexpr (sizeof(T) == 4) {
+        xsimd::to_int(id).store_aligned(ids);
+    } else {
+        alignas(64) T idt[W];
+        id.store_aligned(idt);
+        for (int l = 0; l < W; ++l) ids[l] = std::int32_t(idt[l]);
+    }
+    // Locals: the byte stores below may alias anything, so fields read through `tl` would be
+    // reloaded after every store.
+    double* const t_out = tl.t_out;
+    std::int32_t* const id_out = tl.id_out;
+    const std::uint8_t* const palette = tl.palette8;
+    std::uint8_t* const rgb8 = tl.rgb8_out;
     for (int row = 0; row < W / BW; ++row) {
         const unsigned run = (bits >> (row * BW)) & ((1u << BW) - 1u);
         if (run == 0) continue;
         const int y = tl.r0 + r + row, x = tl.c0 + c;
         const std::size_t px = std::size_t(y) * std::size_t(tl.hres) + std::size_t(x);
+        const std::int32_t* lane_id = ids + row * BW;
         const bool whole = run == (1u << BW) - 1u;
-        if (tl.t_out != nullptr) {
+        if (t_out != nullptr) {
             if (whole)
-                for (int l = 0; l < BW; ++l) tl.t_out[px + std::size_t(l)] = double(ts[row * BW + l]);
+                for (int l = 0; l < BW; ++l) t_out[px + std::size_t(l)] = double(ts[row * BW + l]);
             else
                 for (int l = 0; l < BW; ++l)
-                    if ((run >> l) & 1u) tl.t_out[px + std::size_t(l)] = double(ts[row * BW + l]);
+                    if ((run >> l) & 1u) t_out[px + std::size_t(l)] = double(ts[row * BW + l]);
         }
-        if (tl.id_out != nullptr)
+        if (id_out != nullptr)
             for (int l = 0; l < BW; ++l)
-                if ((run >> l) & 1u) tl.id_out[px + std::size_t(l)] = std::int32_t(ids[row * BW + l]);
-        if (tl.rgb8_out != nullptr) {
-            std::uint8_t* dst = tl.rgb8_out + (std::size_t(tl.vres - 1 - y) * std::size_t(tl.hres) + std::size_t(x)) * 3;
-            // palette8 has 4 bytes per entry (the 4th is padding): a whole run is written with
+                if ((run >> l) & 1u) id_out[px + std::size_t(l)] = lane_id[l];
+        if (rgb8 != nullptr) {
+            std::uint8_t* dst = rgb8 + (std::size_t(tl.vres - 1 - y) * std::size_t(tl.hres) + std::size_t(x)) * 3;
+            // palette has 4 bytes per entry (the 4th is padding): a whole run is written with
             // overlapping 4-byte stores, each overwritten by the next pixel's, the last with 3.
             if (whole) {
-                for (int l = 0; l + 1 < BW; ++l)
-                    std::memcpy(dst + 3 * l, tl.palette8 + 4 * std::size_t(std::int32_t(ids[row * BW + l]) + 1), 4);
-                std::memcpy(dst + 3 * (BW - 1), tl.palette8 + 4 * std::size_t(std::int32_t(ids[row * BW + BW - 1]) + 1), 3);
+                for (int l = 0; l + 1 < BW; ++l) std::memcpy(dst + 3 * l, palette + 4 * (lane_id[l] + 1), 4);
+                std::memcpy(dst + 3 * (BW - 1), palette + 4 * (lane_id[BW - 1] + 1), 3);
             } else {
                 for (int l = 0; l < BW; ++l)
-                    if ((run >> l) & 1u)
-                        std::memcpy(dst + 3 * l, tl.palette8 + 4 * std::size_t(std::int32_t(ids[row * BW + l]) + 1), 3);
+                    if ((run >> l) & 1u) std::memcpy(dst + 3 * l, palette + 4 * (lane_id[l] + 1), 3);
             }
         }
     }
