@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e);  // --help
+        if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-')
+            return fail("unknown subcommand \"" + std::string(argv[1]) + "\" (expected render, cast or scenes)");
         return fail(std::string(e.what()) + " (see lanecast --help)");
     }
     try {

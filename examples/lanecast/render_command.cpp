@@ -7,11 +7,28 @@
 #include <scenefile/rays_csv.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <optional>
 
 namespace lanecast::cli {
 namespace {
+
+/// Largest --hres/--vres: PNG allows 2^31 − 1, but libpng refuses more than 10^6 by default.
+constexpr int kMaxResolution = 1000000;
+
+/// Accepts a finite number > 0 (CLI::PositiveNumber lets NaN through).
+CLI::Validator positive_finite() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            const bool ok = !text.empty() && *end == '\0' && std::isfinite(v) && v > 0;
+            return ok ? std::string() : "Value " + text + " is not a finite number > 0";
+        },
+        "POSITIVE");
+}
 
 class RenderCommand final : public Command {
 public:
@@ -25,10 +42,10 @@ public:
         cmd.add_option("--tone", tone_, "tone mapping: max-to-one or clamp")
             ->check(CLI::IsMember(tone_names()))->capture_default_str();
         cmd.add_option("--threads", threads_, "worker threads (0 = all cores)")
-            ->check(CLI::NonNegativeNumber)->capture_default_str();
-        cmd.add_option("--hres", hres_, "override the view plane's columns")->check(CLI::PositiveNumber);
-        cmd.add_option("--vres", vres_, "override the view plane's rows")->check(CLI::PositiveNumber);
-        cmd.add_option("--pixel-size", pixel_size_, "override the pixel size")->check(CLI::PositiveNumber);
+            ->check(CLI::Range(0, 4096))->capture_default_str();
+        cmd.add_option("--hres", hres_, "override the view plane's columns")->check(CLI::Range(1, kMaxResolution));
+        cmd.add_option("--vres", vres_, "override the view plane's rows")->check(CLI::Range(1, kMaxResolution));
+        cmd.add_option("--pixel-size", pixel_size_, "override the pixel size")->check(positive_finite());
         cmd.add_option("--hits", hits_, "also write id,t per pixel (bottom row first) to this CSV file");
         cmd.add_flag("--no-binning", no_binning_, "test every sphere for every packet (same answers, slower)");
     }

@@ -10,6 +10,7 @@ lanecast_add_test(scenefile_test
   temp_dir.cpp
   png_read.cpp)
 target_link_libraries(scenefile_test PRIVATE lanecast::scenefile PNG::PNG)
+target_compile_definitions(scenefile_test PRIVATE LANECAST_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # End-to-end tests that run the built `lanecast` binary in a temporary directory.
 if(TARGET lanecast)

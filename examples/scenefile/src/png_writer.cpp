@@ -53,9 +53,10 @@ Error write_png(std::FILE* out, const Image8& image, const std::string& label) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_png_error, on_png_warning);
     if (png == nullptr) return label + ": cannot initialise libpng";
     png_infop info = png_create_info_struct(png);
-    const bool ok = info != nullptr && write_rows(png, info, out, image, rows.data());
-    png_destroy_write_struct(&png, info != nullptr ? &info : nullptr);
-    if (info == nullptr) return label + ": cannot initialise libpng";
+    const bool have_info = info != nullptr;
+    const bool ok = have_info && write_rows(png, info, out, image, rows.data());
+    png_destroy_write_struct(&png, have_info ? &info : nullptr);  // also nulls png and info
+    if (!have_info) return label + ": cannot initialise libpng";
     if (!ok) return label + ": " + sink.message;
     return std::nullopt;
 }
