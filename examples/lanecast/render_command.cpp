@@ -6,6 +6,7 @@
 #include <scenefile/png_writer.hpp>
 #include <scenefile/rays_csv.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -28,6 +29,26 @@ CLI::Validator positive_finite() {
             return ok ? std::string() : "Value " + text + " is not a finite number > 0";
         },
         "POSITIVE");
+}
+
+/// The best wall time of repeated renders, scene to display bytes (at most 20 runs or ~0.3 s):
+/// a first render also pays for thread start-up and first-touch page faults.
+struct Timing {
+    double best;
+    int runs;
+};
+
+Timing time_renders(const Scene& scene, const ViewPlane& view, const RenderOptions& options, ToneMap tone) {
+    Image8 image;
+    Timing t{1e300, 0};
+    double total = 0;
+    while (t.runs < 20 && total < 0.3) {
+        const auto start = std::chrono::steady_clock::now();
+        (void)render_image(image, scene, view, options, tone);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        t.best = std::min(t.best, s), total += s, ++t.runs;
+    }
+    return t;
 }
 
 class RenderCommand final : public Command {
@@ -76,13 +97,20 @@ public:
         options.tracer = to_tracer(tracer_);
         options.threads = threads_;
         options.binning = !no_binning_;
-        const auto start = std::chrono::steady_clock::now();
-        const auto frame = render(loaded->scene, view, options);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (!frame) return fail(desc.origin + ": render: " + frame.error());
+        // The picture: straight to display bytes, unless per-pixel hits are wanted too.
+        Image8 image;
+        std::optional<Frame> frame;
+        if (hits) {
+            auto rendered = render(loaded->scene, view, options);
+            if (!rendered) return fail(desc.origin + ": render: " + rendered.error());
+            image = display(*rendered, view.gamma, to_tone(tone_));
+            frame.emplace(std::move(rendered).value());
+        } else if (const Status st = render_image(image, loaded->scene, view, options, to_tone(tone_)); st != Status::ok) {
+            return fail(desc.origin + ": render: " + to_string(st));
+        }
+        const Timing timing = time_renders(loaded->scene, view, options, to_tone(tone_));
 
-        if (auto err = scenefile::write_png(png->stream(), display(*frame, view.gamma, to_tone(tone_)), png_path))
-            return fail(*err);
+        if (auto err = scenefile::write_png(png->stream(), image, png_path)) return fail(*err);
         if (hits) {
             const std::string text = scenefile::format_hits(frame->id, frame->t);
             if (std::fwrite(text.data(), 1, text.size(), hits->stream()) != text.size())
@@ -92,9 +120,9 @@ public:
         if (auto err = png.value().commit()) return fail(*err);
 
         const double rays = double(view.hres) * double(view.vres);
-        std::printf("%s: %dx%d, %s, %.0f rays in %.2f ms, %.1f Mrays/s -> %s\n", desc.name.c_str(),
-                    view.hres, view.vres, scene_.precision.c_str(), rays, seconds * 1e3,
-                    rays / seconds * 1e-6, png_path.c_str());
+        std::printf("%s: %dx%d, %s, %.0f rays in %.3f ms (best of %d renders), %.1f Mrays/s -> %s\n",
+                    desc.name.c_str(), view.hres, view.vres, scene_.precision.c_str(), rays, timing.best * 1e3,
+                    timing.runs, rays / timing.best * 1e-6, png_path.c_str());
         return 0;
     }
 
