@@ -14,6 +14,7 @@ struct RayLanes {
     using M = typename Simd<T, Arch>::M;
     B ox, oy, oz, dx, dy, dz;
     B a, inv_a;  ///< d·d and its reciprocal
+    B sqrt_a;    ///< |d|: √(aΔ) is taken as √a·√Δ, which cannot overflow while t is finite
     M valid;     ///< active, all components finite, d·d a normal finite number
 };
 
@@ -38,7 +39,7 @@ inline typename Simd<T, Arch>::B sphere_stable(const RayLanes<T, Arch>& r, typen
     ok = r.valid & (delta >= B(T(0)));
     if (xsimd::none(ok)) return B(T(0));
     const B c = (fx * fx + fy * fy + fz * fz) - r2;
-    const B sq = xsimd::sqrt(r.a * delta);
+    const B sq = r.sqrt_a * xsimd::sqrt(delta);
     const auto ahead = bp > B(T(0));
     const B q = bp + xsimd::select(ahead, sq, -sq);
     const B t_cq = c / q;

@@ -18,12 +18,13 @@ inline RayLanes<T, Arch> make_lanes(typename Simd<T, Arch>::B ox, typename Simd<
                                     typename Simd<T, Arch>::B dy, typename Simd<T, Arch>::B dz,
                                     typename Simd<T, Arch>::M active) noexcept {
     using B = typename Simd<T, Arch>::B;
-    RayLanes<T, Arch> r{ox, oy, oz, dx, dy, dz, {}, {}, active};
+    RayLanes<T, Arch> r{ox, oy, oz, dx, dy, dz, {}, {}, {}, active};
     const B big(std::numeric_limits<T>::max());
     r.valid = r.valid & (xsimd::abs(ox) <= big) & (xsimd::abs(oy) <= big) & (xsimd::abs(oz) <= big);
     r.a = dx * dx + dy * dy + dz * dz;
     r.valid = r.valid & (r.a >= B(std::numeric_limits<T>::min())) & (r.a <= big);
     r.inv_a = B(T(1)) / r.a;
+    r.sqrt_a = xsimd::sqrt(r.a);
     return r;
 }
 
