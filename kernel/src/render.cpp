@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -15,19 +16,23 @@ namespace {
 // Frames up to 2^28 pixels (16384²): beyond that, sizes would overflow int arithmetic.
 constexpr long long kMaxPixels = 1ll << 28;
 
-std::string check_view(const ViewPlane& vp) {
+std::string check_view(const ViewPlane& vp, Precision p) {
     if (vp.hres <= 0 || vp.vres <= 0) return "view_plane: hres and vres must be > 0";
     if (static_cast<long long>(vp.hres) * vp.vres > kMaxPixels) return "view_plane: more than 2^28 pixels";
     if (!std::isfinite(vp.pixel_size) || !(vp.pixel_size > 0)) return "view_plane: pixel_size must be finite and > 0";
     if (!std::isfinite(vp.gamma) || !(vp.gamma > 0)) return "view_plane: gamma must be finite and > 0";
     if (!std::isfinite(vp.zw)) return "view_plane: zw must be finite";
+    // Pixel origins reach s·max(hres, vres)/2; like scene values, they must square in float.
+    const double reach = std::fmax(std::fabs(vp.zw), vp.pixel_size * 0.5 * std::max(vp.hres, vp.vres));
+    if (p == Precision::f32 && reach > 1.8e19)
+        return "view_plane: pixel origins beyond 1.8e19 overflow float when squared (render in double)";
     return "";
 }
 
 }  // namespace
 
 Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
-    if (!check_view(vp).empty() || opt.threads < 0) return Status::invalid_argument;
+    if (!check_view(vp, opt.precision).empty() || opt.threads < 0) return Status::invalid_argument;
     const Scene::Impl& m = scene.impl();
     const bool f32 = opt.precision == Precision::f32;
     if (f32 ? !m.has_float : !m.has_double) return Status::unsupported_precision;
@@ -51,7 +56,7 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
         image = display(frame, vp.gamma, tone);
         return Status::ok;
     }
-    if (!check_view(vp).empty() || opt.threads < 0) return Status::invalid_argument;
+    if (!check_view(vp, opt.precision).empty() || opt.threads < 0) return Status::invalid_argument;
     const Scene::Impl& m = scene.impl();
     const bool f32 = opt.precision == Precision::f32;
     if (f32 ? !m.has_float : !m.has_double) return Status::unsupported_precision;
@@ -71,7 +76,7 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
 }
 
 Expected<Frame> render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
-    if (const std::string err = check_view(vp); !err.empty()) return Expected<Frame>::failure(err);
+    if (const std::string err = check_view(vp, opt.precision); !err.empty()) return Expected<Frame>::failure(err);
     if (opt.threads < 0) return Expected<Frame>::failure("threads: must be >= 0");
     Frame frame;
     if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok)

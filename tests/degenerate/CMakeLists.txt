@@ -1,0 +1,1 @@
+lanecast_add_test(degenerate_test degenerate_test.cpp)

@@ -1,0 +1,84 @@
+// render(), render_into() and render_image() refuse invalid view planes and options with a
+// message (render) or Status::invalid_argument (render_into, render_image).
+#include "random_scene.hpp"
+
+#include <limits>
+
+namespace lctest {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct BadView {
+    lanecast::ViewPlane vp;
+    const char* message;
+};
+
+std::vector<BadView> bad_views() {
+    std::vector<BadView> out;
+    auto add = [&](auto edit, const char* message) {
+        lanecast::ViewPlane vp;
+        edit(vp);
+        out.push_back({vp, message});
+    };
+    const char* res = "view_plane: hres and vres must be > 0";
+    add([](auto& v) { v.hres = 0; }, res);
+    add([](auto& v) { v.vres = 0; }, res);
+    add([](auto& v) { v.hres = -3; }, res);
+    add([](auto& v) { v.vres = -1; }, res);
+    add([](auto& v) { v.hres = 1 << 15, v.vres = 1 << 15; }, "view_plane: more than 2^28 pixels");
+    for (const double s : {0.0, -1.0, kNaN, kInf})
+        add([s](auto& v) { v.pixel_size = s; }, "view_plane: pixel_size must be finite and > 0");
+    for (const double g : {0.0, -2.2, kNaN, kInf})
+        add([g](auto& v) { v.gamma = g; }, "view_plane: gamma must be finite and > 0");
+    for (const double z : {kNaN, kInf, -kInf}) add([z](auto& v) { v.zw = z; }, "view_plane: zw must be finite");
+    return out;
+}
+
+TEST(ValidationView, InvalidViewPlanesAreRefused) {
+    auto scene = lanecast::SceneBuilder().add(lanecast::SphereDesc{}).build();
+    ASSERT_TRUE(scene.has_value()) << scene.error();
+    for (const BadView& b : bad_views()) {
+        SCOPED_TRACE(b.message);
+        for (const auto precision : {lanecast::Precision::f32, lanecast::Precision::f64}) {
+            lanecast::RenderOptions opt;
+            opt.precision = precision;
+            auto frame = lanecast::render(*scene, b.vp, opt);
+            ASSERT_FALSE(frame.has_value());
+            EXPECT_NE(frame.error().find(b.message), std::string::npos) << frame.error();
+            lanecast::Frame f;
+            EXPECT_EQ(lanecast::render_into(f, *scene, b.vp, opt), lanecast::Status::invalid_argument);
+            lanecast::Image8 img;
+            EXPECT_EQ(lanecast::render_image(img, *scene, b.vp, opt), lanecast::Status::invalid_argument);
+        }
+    }
+}
+
+TEST(ValidationView, NegativeThreadsAreRefused) {
+    auto scene = lanecast::SceneBuilder().add(lanecast::SphereDesc{}).build();
+    ASSERT_TRUE(scene.has_value()) << scene.error();
+    lanecast::RenderOptions opt;
+    opt.threads = -1;
+    auto frame = lanecast::render(*scene, {}, opt);
+    ASSERT_FALSE(frame.has_value());
+    EXPECT_NE(frame.error().find("threads: must be >= 0"), std::string::npos) << frame.error();
+    lanecast::Frame f;
+    EXPECT_EQ(lanecast::render_into(f, *scene, {}, opt), lanecast::Status::invalid_argument);
+}
+
+TEST(ValidationView, SmallestValidViewRenders) {
+    auto scene = lanecast::SceneBuilder().add(lanecast::SphereDesc{}).build();
+    ASSERT_TRUE(scene.has_value()) << scene.error();
+    lanecast::ViewPlane vp;
+    vp.hres = vp.vres = 1;
+    vp.pixel_size = 1e-300;
+    vp.gamma = 1e-3;
+    vp.zw = -1e300;
+    auto frame = lanecast::render(*scene, vp, {lanecast::Precision::f64});
+    ASSERT_TRUE(frame.has_value()) << frame.error();
+    EXPECT_EQ(frame->id.size(), 1u);
+}
+
+}  // namespace
+}  // namespace lctest
