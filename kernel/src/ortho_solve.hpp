@@ -4,7 +4,7 @@
 // roots are fz ∓ √Δ: no divide at all, and fx, fy, fz are shared by whole rows of a render.
 // Δ equals the general solve's bit for bit; the near root fz − √Δ replaces c/q (a few ulp
 // apart, both accurate away from the sphere's surface).
-#include "traverse.hpp"
+#include "simd_common.hpp"
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -23,27 +23,6 @@ inline typename Simd<T, Arch>::B ortho_sphere(typename Simd<T, Arch>::B fx, type
     if (xsimd::none(ok)) return B(T(0));
     const B sq = xsimd::sqrt(delta);
     return S::choose_root(fz - sq, fz + sq, eps, ok);
-}
-
-/// All objects in id order for orthographic rays `r` (direction (0, 0, −1)).
-template <class T, class Arch, unsigned F, bool Paired = false>
-inline void ortho_traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r,
-                           typename Simd<T, Arch>::B& best_t, typename Simd<T, Arch>::B& best_id) noexcept {
-    using S = Simd<T, Arch>;
-    using B = typename S::B;
-    using G = Fetch<T, Arch, Paired>;
-    const B eps(s.epsilon);
-    if constexpr ((F & kSpheres) != 0) {
-        const SphereView<T>& sp = s.spheres;
-        for (std::size_t i = 0; i < sp.n; i += G::step) {
-            auto ok = r.valid;
-            const B t = ortho_sphere<T, Arch>(r.ox - G::at(sp.cx, i), r.oy - G::at(sp.cy, i), r.oz - G::at(sp.cz, i),
-                                              G::at(sp.r2, i), eps, ok);
-            if (xsimd::none(ok)) continue;
-            S::template commit<false>(ok, t, G::at(sp.id, i), best_t, best_id);
-        }
-    }
-    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, Paired>(s.planes, r, eps, best_t, best_id);
 }
 
 }  // namespace

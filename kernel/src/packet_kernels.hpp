@@ -2,7 +2,6 @@
 // Entry kernels behind Scene::intersect: general packets, coherent packets and streams.
 // A packet of 8 is split into 8/W vectors (W = 2..8); a stream is packed W rays at a time,
 // so on AVX-512 float streams fill the whole 16-lane register (two packets per instruction).
-#include "ortho_solve.hpp"
 #include "traverse.hpp"
 
 namespace lanecast::detail {
@@ -94,7 +93,7 @@ void coherent_kernel(const SceneView<T>& s, const CoherentPacket<T>& p, HitPacke
                                            mask_lanes<T, Arch>(mask, o));
         B best_t = S::inf(), best_id(T(-1));
         if (ortho)
-            ortho_traverse<T, Arch, F, kPaired<T, Arch>>(s, r, best_t, best_id);
+            traverse<T, Arch, F, kPaired<T, Arch>, true>(s, r, best_t, best_id);
         else
             traverse<T, Arch, F, kPaired<T, Arch>>(s, r, best_t, best_id);
         store_hits<T, Arch>(best_t, best_id, h.t + o, h.id + o, step);

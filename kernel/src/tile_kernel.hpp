@@ -5,7 +5,7 @@
 // Planes come first (they bound every lane early), then the tile's spheres front to back;
 // the loop stops once every lane's hit is nearer than the next sphere's lower bound
 // fz − r (√Δ ≤ r in rounded arithmetic too, since Δ ≤ fl(r²) and sqrt(fl(r²)) = r).
-#include "ortho_solve.hpp"
+#include "traverse.hpp"
 
 #include <cstring>
 

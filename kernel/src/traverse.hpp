@@ -2,6 +2,7 @@
 // Nearest hit of W rays over a whole scene: every sphere in id order, then every plane.
 // Only t and the id travel through the loop; geometry is computed after the reduction.
 #include "intersect_plane.hpp"
+#include "ortho_solve.hpp"
 #include "kernel_set.hpp"
 
 #include <cstring>
@@ -65,8 +66,9 @@ inline void planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, t
 }
 
 /// Visits all objects for one vector of rays; `best_t`/`best_id` start at +inf/−1.
-/// Spheres come in id order (per lane), so their commits need no tie-break.
-template <class T, class Arch, unsigned F, bool Paired = false>
+/// Spheres come in id order (per lane), so their commits need no tie-break. `Ortho`: the rays
+/// are orthographic, d = (0, 0, −1), and spheres take the divide-free solve of ortho_solve.hpp.
+template <class T, class Arch, unsigned F, bool Paired = false, bool Ortho = false>
 inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r,
                      typename Simd<T, Arch>::B& best_t, typename Simd<T, Arch>::B& best_id) noexcept {
     using S = Simd<T, Arch>;
@@ -76,9 +78,12 @@ inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r,
     if constexpr ((F & kSpheres) != 0) {
         const SphereView<T>& sp = s.spheres;
         for (std::size_t i = 0; i < sp.n; i += G::step) {
-            typename S::M ok;
+            typename S::M ok = r.valid;
             B t;
-            if constexpr ((F & kTextbook) != 0)
+            if constexpr (Ortho)
+                t = ortho_sphere<T, Arch>(r.ox - G::at(sp.cx, i), r.oy - G::at(sp.cy, i), r.oz - G::at(sp.cz, i),
+                                          G::at(sp.r2, i), eps, ok);
+            else if constexpr ((F & kTextbook) != 0)
                 t = sphere_textbook<T, Arch>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i), G::at(sp.r2, i), eps, ok);
             else
                 t = sphere_stable<T, Arch>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i), G::at(sp.r2, i), eps, ok);
