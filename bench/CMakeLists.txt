@@ -1,1 +1,4 @@
-# placeholder
+find_package(benchmark REQUIRED)
+find_package(embree 3 QUIET)
+
+add_subdirectory(report)  # lanecast_error_report: error against run time, per variant

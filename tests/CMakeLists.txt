@@ -10,3 +10,5 @@ endfunction()
 
 add_subdirectory(kernel)
 add_subdirectory(cli)
+add_subdirectory(stiff)
+add_subdirectory(degenerate)

@@ -15,7 +15,10 @@ struct RayLanes {
     B ox, oy, oz, dx, dy, dz;
     B a, inv_a;  ///< d·d and its reciprocal
     B sqrt_a;    ///< |d|: √(aΔ) is taken as √a·√Δ, which cannot overflow while t is finite
-    M valid;     ///< active, all components finite, d·d a normal finite number
+    M valid;     ///< active, finite, d non-zero (and d·d normal after rescaling)
+    B eps;       ///< the scene's epsilon, per lane in the lane's rescaled units
+    B t_scale;   ///< multiply a rescaled lane's t by this (1 for the others)
+    bool scaled; ///< some lane was rescaled
 };
 
 /// Stable solve: Ray Tracing Gems (2019) ch. 7, eqs. 7–10. b′ = −f·d, the perpendicular

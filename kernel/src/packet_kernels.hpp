@@ -71,10 +71,10 @@ void packet_kernel(const SceneView<T>& s, const RayPacket<T>& p, HitPacket<T>& h
         const auto r = make_lanes<T, Arch>(load_lanes<T, Arch>(p.ox, o), load_lanes<T, Arch>(p.oy, o),
                                            load_lanes<T, Arch>(p.oz, o), load_lanes<T, Arch>(p.dx, o),
                                            load_lanes<T, Arch>(p.dy, o), load_lanes<T, Arch>(p.dz, o),
-                                           mask_lanes<T, Arch>(mask, o));
+                                           mask_lanes<T, Arch>(mask, o), s.epsilon);
         B best_t = S::inf(), best_id(T(-1));
         traverse<T, Arch, F, kPaired<T, Arch>>(s, r, best_t, best_id);
-        store_hits<T, Arch>(best_t, best_id, h.t + o, h.id + o, step);
+        store_hits<T, Arch>(unscaled(r, best_t), best_id, h.t + o, h.id + o, step);
     }
 }
 
@@ -90,13 +90,13 @@ void coherent_kernel(const SceneView<T>& s, const CoherentPacket<T>& p, HitPacke
     for (int o = 0; o < kPacketSize; o += step) {
         const auto r = make_lanes<T, Arch>(load_lanes<T, Arch>(p.ox, o), load_lanes<T, Arch>(p.oy, o),
                                            load_lanes<T, Arch>(p.oz, o), B(p.dx), B(p.dy), B(p.dz),
-                                           mask_lanes<T, Arch>(mask, o));
+                                           mask_lanes<T, Arch>(mask, o), s.epsilon);
         B best_t = S::inf(), best_id(T(-1));
         if (ortho)
             traverse<T, Arch, F, kPaired<T, Arch>, true>(s, r, best_t, best_id);
         else
             traverse<T, Arch, F, kPaired<T, Arch>>(s, r, best_t, best_id);
-        store_hits<T, Arch>(best_t, best_id, h.t + o, h.id + o, step);
+        store_hits<T, Arch>(unscaled(r, best_t), best_id, h.t + o, h.id + o, step);
     }
 }
 
@@ -115,10 +115,10 @@ void stream_kernel(const SceneView<T>& s, const Ray<T>* rays, Hit<T>* hits, std:
         }
         const auto r = make_lanes<T, Arch>(B::load_aligned(ox), B::load_aligned(oy), B::load_aligned(oz),
                                            B::load_aligned(dx), B::load_aligned(dy), B::load_aligned(dz),
-                                           S::lanes((1u << count) - 1u, 0));
+                                           S::lanes((1u << count) - 1u, 0), s.epsilon);
         B best_t = S::inf(), best_id(T(-1));
         traverse<T, Arch, F>(s, r, best_t, best_id);
-        best_t.store_aligned(t);
+        unscaled(r, best_t).store_aligned(t);
         alignas(64) T ids[W];
         best_id.store_aligned(ids);
         for (int l = 0; l < count; ++l) id[l] = std::int32_t(ids[l]);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace lanecast {
@@ -22,10 +23,11 @@ std::string check_view(const ViewPlane& vp, Precision p) {
     if (!std::isfinite(vp.pixel_size) || !(vp.pixel_size > 0)) return "view_plane: pixel_size must be finite and > 0";
     if (!std::isfinite(vp.gamma) || !(vp.gamma > 0)) return "view_plane: gamma must be finite and > 0";
     if (!std::isfinite(vp.zw)) return "view_plane: zw must be finite";
-    // Pixel origins reach s·max(hres, vres)/2; like scene values, they must square in float.
-    const double reach = std::fmax(std::fabs(vp.zw), vp.pixel_size * 0.5 * std::max(vp.hres, vp.vres));
-    if (p == Precision::f32 && reach > 1.8e19)
-        return "view_plane: pixel origins beyond 1.8e19 overflow float when squared (render in double)";
+    // Pixel origins reach s·max(hres, vres)/2 and the pixel size itself must be a float: else
+    // origins become inf or NaN (rays beyond 1.8e19 merely miss or give the entry root, §6).
+    const double reach = std::fmax(std::fabs(vp.zw), vp.pixel_size * std::max(1.0, 0.5 * std::max(vp.hres, vp.vres)));
+    if (p == Precision::f32 && reach > double(std::numeric_limits<float>::max()))
+        return "view_plane: pixel origins beyond float's range (render in double)";
     return "";
 }
 

@@ -109,7 +109,7 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
             // Inactive lanes start at −inf: they never commit and never hold up the early exit.
             B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = minus_one;
             if constexpr (Planes) {
-                const RayLanes<T, Arch> ray{xv[k], yv, zw, zero, zero, minus_one, B(T(1)), B(T(1)), B(T(1)), active};
+                const RayLanes<T, Arch> ray{xv[k], yv, zw, zero, zero, minus_one, B(T(1)), B(T(1)), B(T(1)), active, eps, B(T(1)), false};
                 planes_nearest<T, Arch>(tl.planes, ray, eps, best_t, best_id);
             }
             const int row_lo = tl.r0 + r, row_hi = row_lo + BH - 1;

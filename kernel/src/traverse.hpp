@@ -5,28 +5,66 @@
 #include "ortho_solve.hpp"
 #include "kernel_set.hpp"
 
+#include <cmath>
 #include <cstring>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
 
-/// Per-packet terms of W rays: d·d, its reciprocal, and which lanes are valid rays
-/// (active, finite, with d·d a normal finite number — else the lane misses, DESIGN.md §5).
+/// Rescales lanes whose d·d is not a normal number (|d| beyond ~2^±63 in float) by a power
+/// of two, d' = d·2^−k with k the exponent of max |d|: exact, and t' = t·2^k, so epsilon
+/// becomes epsilon·2^k and t is scaled back by 2^−k after the traversal. Rare: scalar code.
+template <class T, class Arch>
+void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd, T epsilon) noexcept {
+    using B = typename Simd<T, Arch>::B;
+    constexpr int W = Simd<T, Arch>::W;
+    alignas(64) T dx[W], dy[W], dz[W], eps[W], scale[W], flag[W];
+    r.dx.store_aligned(dx), r.dy.store_aligned(dy), r.dz.store_aligned(dz);
+    xsimd::select(odd, B(T(1)), B(T(0))).store_aligned(flag);
+    for (int l = 0; l < W; ++l) {
+        eps[l] = epsilon, scale[l] = T(1);
+        if (flag[l] == T(0)) continue;
+        const int k = std::ilogb(std::fmax(std::fabs(dx[l]), std::fmax(std::fabs(dy[l]), std::fabs(dz[l]))));
+        // 2^−k must itself be a normal number: shorter directions (subnormal d) stay a miss.
+        if (k <= std::numeric_limits<T>::min_exponent || k >= std::numeric_limits<T>::max_exponent - 1) continue;
+        dx[l] = std::ldexp(dx[l], -k), dy[l] = std::ldexp(dy[l], -k), dz[l] = std::ldexp(dz[l], -k);
+        eps[l] = std::ldexp(epsilon, k), scale[l] = std::ldexp(T(1), -k);
+    }
+    r.dx = B::load_aligned(dx), r.dy = B::load_aligned(dy), r.dz = B::load_aligned(dz);
+    r.eps = B::load_aligned(eps), r.t_scale = B::load_aligned(scale);
+    r.scaled = true;
+}
+
+/// Per-packet terms of W rays: d·d, its reciprocal and root, and which lanes are valid rays
+/// (active, finite, with a non-zero direction — else the lane misses, DESIGN.md §5).
 template <class T, class Arch>
 inline RayLanes<T, Arch> make_lanes(typename Simd<T, Arch>::B ox, typename Simd<T, Arch>::B oy,
                                     typename Simd<T, Arch>::B oz, typename Simd<T, Arch>::B dx,
                                     typename Simd<T, Arch>::B dy, typename Simd<T, Arch>::B dz,
-                                    typename Simd<T, Arch>::M active) noexcept {
+                                    typename Simd<T, Arch>::M active, T epsilon) noexcept {
     using B = typename Simd<T, Arch>::B;
-    RayLanes<T, Arch> r{ox, oy, oz, dx, dy, dz, {}, {}, {}, active};
-    const B big(std::numeric_limits<T>::max());
-    r.valid = r.valid & (xsimd::abs(ox) <= big) & (xsimd::abs(oy) <= big) & (xsimd::abs(oz) <= big);
+    const B big(std::numeric_limits<T>::max()), zero(T(0));
+    RayLanes<T, Arch> r{ox, oy, oz, dx, dy, dz, {}, {}, {}, active, B(epsilon), B(T(1)), false};
+    r.valid = r.valid & (xsimd::abs(ox) <= big) & (xsimd::abs(oy) <= big) & (xsimd::abs(oz) <= big) &
+              (xsimd::abs(dx) <= big) & (xsimd::abs(dy) <= big) & (xsimd::abs(dz) <= big) &
+              ((dx != zero) | (dy != zero) | (dz != zero));
     r.a = dx * dx + dy * dy + dz * dz;
+    const auto normal = (r.a >= B(std::numeric_limits<T>::min())) & (r.a <= big);
+    if (xsimd::any(r.valid & !normal)) {
+        rescale_lanes(r, r.valid & !normal, epsilon);
+        r.a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
+    }
     r.valid = r.valid & (r.a >= B(std::numeric_limits<T>::min())) & (r.a <= big);
     r.inv_a = B(T(1)) / r.a;
     r.sqrt_a = xsimd::sqrt(r.a);
     return r;
+}
+
+/// t of each lane in its caller's units (undoes rescale_lanes).
+template <class T, class Arch>
+inline typename Simd<T, Arch>::B unscaled(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B t) noexcept {
+    return r.scaled ? t * r.t_scale : t;
 }
 
 /// How a traversal reads an object's scalars into a vector. `Single`: one object, broadcast.
@@ -74,7 +112,7 @@ inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r,
     using S = Simd<T, Arch>;
     using B = typename S::B;
     using G = Fetch<T, Arch, Paired>;
-    const B eps(s.epsilon);
+    const B eps = r.eps;
     if constexpr ((F & kSpheres) != 0) {
         const SphereView<T>& sp = s.spheres;
         for (std::size_t i = 0; i < sp.n; i += G::step) {

@@ -151,7 +151,7 @@ TEST(Degenerate, FloatRenderRefusesAViewPlaneThatOverflowsFloat) {
     lanecast::RenderOptions opt;
     const auto f32 = lanecast::render(*scene, vp, opt);
     ASSERT_FALSE(f32);
-    EXPECT_EQ(f32.error(), "view_plane: pixel origins beyond 1.8e19 overflow float when squared (render in double)");
+    EXPECT_EQ(f32.error(), "view_plane: pixel origins beyond float's range (render in double)");
     opt.precision = lanecast::Precision::f64;
     const auto f64 = lanecast::render(*scene, vp, opt);
     ASSERT_TRUE(f64) << f64.error();

@@ -52,7 +52,7 @@ struct Image8 {
 
 /// Renders `scene` through `vp`. Fails with a message on an invalid view plane
 /// (hres, vres > 0, pixel_size finite > 0, gamma finite > 0, zw finite; for float, pixel
-/// origins within 1.8e19 so that they square without overflow) or an
+/// size and origins within float's range) or an
 /// unsupported precision.
 [[nodiscard]] Expected<Frame> render(const Scene& scene, const ViewPlane& vp,
                                      const RenderOptions& opt = {});

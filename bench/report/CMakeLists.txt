@@ -1,0 +1,16 @@
+# lanecast_error_report: error against run time for every variant (DESIGN.md §8).
+# The families, quad reference and metrics are lanecast::numerics (numerics/), shared with
+# tests/stiff; whichever of the two directories CMake reaches first adds it.
+if(NOT TARGET lanecast::numerics)
+  add_subdirectory(numerics)
+endif()
+
+find_package(CLI11 REQUIRED)
+add_executable(lanecast_error_report
+  main.cpp
+  variants.cpp
+  timing.cpp
+  tables.cpp
+  plot_svg.cpp
+  atomic_write.cpp)
+target_link_libraries(lanecast_error_report PRIVATE lanecast::numerics CLI11::CLI11 lanecast::warnings)

@@ -1,0 +1,64 @@
+// lanecast_error_report: for every kernel variant (precision × formulation, general packets
+// and coherent orthographic packets) the ns per ray–object test and the error metrics on
+// every stiff-case family against the __float128 reference (DESIGN.md §8). Prints a Markdown
+// table; with --out DIR also writes DIR/error_vs_time.csv and DIR/error_vs_time.svg.
+#include "atomic_write.hpp"
+#include "report_rows.hpp"
+#include "variants.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace {
+
+int fail(const std::string& message, int status) {
+    std::fprintf(stderr, "lanecast_error_report: %s\n", message.c_str());
+    return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Error against run time for every lanecast kernel variant (DESIGN.md §8)."};
+    std::string out_dir, isa_name = "best";
+    int repetitions = 7;
+    app.add_option("--out", out_dir, "Directory for error_vs_time.csv and error_vs_time.svg");
+    app.add_option("--repetitions", repetitions, "Timing samples per variant; the median is reported")
+        ->check(CLI::Range(1, 1000));
+    app.add_option("--isa", isa_name, "Instruction set: sse4.2, avx2, avx512 or best")
+        ->check(CLI::IsMember({"sse4.2", "avx2", "avx512", "best"}));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return fail(e.what(), 2);
+    }
+    const std::map<std::string, lanecast::Isa> isas{{"sse4.2", lanecast::Isa::sse4_2},
+                                                    {"avx2", lanecast::Isa::avx2},
+                                                    {"avx512", lanecast::Isa::avx512},
+                                                    {"best", lanecast::Isa::best}};
+    const auto probe = lanecast::SceneBuilder().isa(isas.at(isa_name)).build();
+    if (!probe) return fail("--isa " + isa_name + ": " + probe.error(), 2);
+    std::error_code ec;
+    if (!out_dir.empty() && !std::filesystem::is_directory(out_dir, ec))
+        return fail("--out " + out_dir + ": not an existing directory", 2);
+
+    const auto rows = report::measure_rows(probe->isa(), repetitions);
+    if (!rows) return fail(rows.error(), 1);
+    std::printf("ISA %s, %d timing samples per variant (median), 256 spheres; errors in units of u "
+                "(2^-24 float, 2^-53 double) against the __float128 reference; \"compared\": rays whose t error "
+                "is measured, \"in band\": disagreements inside an ambiguity band.\n\n%s",
+                lanecast::to_string(probe->isa()), repetitions, report::markdown(*rows).c_str());
+    if (out_dir.empty()) return 0;
+    const std::filesystem::path dir(out_dir);
+    for (const auto& [name, text] : {std::pair{"error_vs_time.csv", report::csv(*rows)},
+                                     std::pair{"error_vs_time.svg", report::svg(*rows)}})
+        if (const std::string err = report::write_atomic((dir / name).string(), text); !err.empty()) return fail(err, 1);
+    std::printf("\nwrote %s and %s\n", (dir / "error_vs_time.csv").c_str(), (dir / "error_vs_time.svg").c_str());
+    return 0;
+}

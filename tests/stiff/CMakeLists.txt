@@ -1,0 +1,20 @@
+# Stiff-case suite (DESIGN.md §8). The case families, quad reference and metrics live in
+# lanecast::numerics, defined under bench/report/numerics so that the error report can be
+# built without the tests; add it from there unless bench/ already did.
+if(NOT TARGET lanecast::numerics)
+  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../bench/report/numerics ${CMAKE_BINARY_DIR}/numerics)
+endif()
+
+lanecast_add_test(stiff_test
+  stiff_cache.cpp
+  stiff_bounds.cpp
+  case_runner.cpp
+  family_matrix_test.cpp
+  far_small_test.cpp
+  huge_near_test.cpp
+  overflow_test.cpp
+  nonfinite_lanes_test.cpp
+  named_cases_test.cpp
+  verdict_test.cpp
+  long_direction_test.cpp)
+target_link_libraries(stiff_test PRIVATE lanecast::numerics)

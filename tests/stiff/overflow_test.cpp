@@ -1,0 +1,82 @@
+// Overflow of |f|² = |o − c|² in float (|f| > ~1.8e19, DESIGN.md §6): the answer must be a
+// miss or the entry root, never the exit root — on every path, ISA and formulation.
+#include "case_runner.hpp"
+#include "stiff_cache.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+numerics::Object big_sphere() {
+    numerics::Object o;
+    o.sphere.radius = 1e18;  // entry at |f| − r, exit at |f| + r: far apart even in float
+    return o;
+}
+
+// "entry", "miss", or what else the answer is, for a ray at distance `dist` from the centre.
+template <class T>
+std::string classify(const lanecast::Hit<T>& h, double dist) {
+    if (h.id == -1 && h.t == std::numeric_limits<T>::infinity()) return "miss";
+    const double entry = double(T(dist - 1e18)), exit = double(T(dist + 1e18));
+    if (h.id == 0 && std::fabs(double(h.t) - entry) <= 1e-6 * entry) return "entry";
+    if (h.id == 0 && std::fabs(double(h.t) - exit) <= 1e-6 * exit) return "EXIT ROOT";
+    return "id " + std::to_string(h.id) + " t " + std::to_string(double(h.t));
+}
+
+template <class T>
+void named(const stiff::SingleRay& c, double dist, bool float_may_miss) {
+    for (const auto q : {lanecast::Quadratic::stable, lanecast::Quadratic::textbook}) {
+        for (const auto& a : stiff::answers_everywhere<T>(c, q)) {
+            const std::string what = classify(a.hit, dist);
+            SCOPED_TRACE(a.where + (q == lanecast::Quadratic::stable ? " stable" : " textbook"));
+            if (sizeof(T) == sizeof(float) && float_may_miss)
+                EXPECT_TRUE(what == "entry" || what == "miss") << what;
+            else
+                EXPECT_EQ(what, "entry");
+        }
+    }
+}
+
+// Along the z axis from 3e19: f² = 9e38 overflows float. Every path, including the
+// orthographic fast path and the renderer (which never squares fz), and both formulations.
+TEST(Overflow, AxisRayGivesMissOrEntryRoot) {
+    stiff::SingleRay c{{big_sphere()}, {0, 0, 3e19, 0, 0, -1}, lanecast::ViewPlane{1, 1, 1, 1, 3e19}, 0};
+    named<float>(c, 3e19, true);
+    named<double>(c, 3e19, false);
+}
+
+// An oblique ray (the general solve, f·d not exact) from 2.5e19 away.
+TEST(Overflow, ObliqueRayGivesMissOrEntryRoot) {
+    const double d = 1 / std::sqrt(3.0), dist = 2.5e19;
+    stiff::SingleRay c{{big_sphere()}, {dist * d, dist * d, dist * d, -d, -d, -d}, {}, 0};
+    named<float>(c, dist, true);
+    named<double>(c, dist, false);
+}
+
+// The overflow family: prints how often float answers with the entry root rather than a miss
+// (measured, stable: general 0 of 588 hits, coherent 56 of 579, ortho-coherent all 2200).
+TEST(Overflow, FamilyNeverReturnsTheExitRoot) {
+    const numerics::FamilyInfo& info = *numerics::find_family("overflow");
+    for (const numerics::Mode mode : info.modes) {
+        std::string error;
+        const auto* rf = stiff::referenced<float>(info, mode, error);
+        ASSERT_NE(rf, nullptr) << error;
+        for (const auto q : {lanecast::Quadratic::stable, lanecast::Quadratic::textbook})
+            for (const numerics::Path path : numerics::kAllPaths) {
+                if (!numerics::applicable(path, mode)) continue;
+                SCOPED_TRACE(std::string(numerics::to_string(mode)) + " " + numerics::to_string(path) + " seed " +
+                             std::to_string(numerics::default_seed(info.name, mode)));
+                const auto s = numerics::evaluate<float>(*rf, q, lanecast::Isa::best, path);
+                ASSERT_TRUE(s.has_value()) << s.error();
+                EXPECT_EQ(s->hard_count(numerics::kExitRoot), 0u) << "exit roots returned";
+                if (q == lanecast::Quadratic::stable)
+                    std::printf("[overflow] float %-8s %-15s entry roots %zu, allowed misses %zu, of %zu rays\n",
+                                numerics::to_string(mode), numerics::to_string(path), s->compared, s->ambiguous, s->rays);
+            }
+    }
+}
+
+}  // namespace
