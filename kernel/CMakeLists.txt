@@ -12,7 +12,7 @@ set_source_files_properties(src/isa_sse42.cpp PROPERTIES COMPILE_OPTIONS "-msse4
 set_source_files_properties(src/isa_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
 # -Wno-(maybe-)uninitialized: GCC 12 false positives inside its own avx512fintrin.h.
 set_source_files_properties(src/isa_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx2;-mpopcnt;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized;-Wno-uninitialized>")
+  COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx2;-mpopcnt;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>")
 
 add_library(lanecast_kernel
   src/status.cpp
