@@ -1,0 +1,35 @@
+# lanecast_bench: Google Benchmark program, kernel vs scalar_ref vs Embree 3 (DESIGN.md §9).
+# bench_plot: Markdown table and SVG sweep plot from its JSON output.
+if(NOT TARGET lanecast::scenefile)
+  message(STATUS "lanecast_bench: lanecast::scenefile (examples/) is not built; skipping bench/perf")
+  return()
+endif()
+
+if(embree_FOUND)
+  set(lanecast_bench_embree embree_engine.cpp)
+else()
+  message(STATUS "lanecast_bench: Embree 3 not found; building without the embree engine")
+  set(lanecast_bench_embree embree_absent.cpp)
+endif()
+
+add_executable(lanecast_bench
+  main.cpp
+  bench_util.cpp
+  bench_scenes.cpp
+  reference_check.cpp
+  reference_render.cpp
+  render_engines.cpp
+  render_benchmarks.cpp
+  intersect_workloads.cpp
+  intersect_engines.cpp
+  intersect_benchmarks.cpp
+  ${lanecast_bench_embree})
+target_link_libraries(lanecast_bench PRIVATE
+  lanecast::kernel lanecast::scalar_ref lanecast::scenefile benchmark::benchmark lanecast::warnings)
+if(embree_FOUND)
+  target_link_libraries(lanecast_bench PRIVATE embree)
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(bench_plot plot.cpp)
+target_link_libraries(bench_plot PRIVATE lanecast::scenefile nlohmann_json::nlohmann_json lanecast::warnings)

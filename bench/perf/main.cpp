@@ -1,0 +1,34 @@
+// lanecast_bench: the kernel against the scalar reference and Embree 3 (DESIGN.md §9).
+// Every engine is registered with the same workloads, so each speed-up is a ratio within one run;
+// every engine's answers are checked against the reference once, before it is timed.
+#include "benchmarks.hpp"
+#include "embree_engine.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include <unistd.h>
+
+int main(int argc, char** argv) {
+    // OpenMP workers that sleep between renders take ~1 ms to wake on this kind of VM, more
+    // than a whole 2-thread render. libgomp reads its wait policy when it is loaded, so unless
+    // the caller chose one, run again with spinning workers (README, Performance).
+    if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+        setenv("OMP_WAIT_POLICY", "active", 1);
+        execv("/proc/self/exe", argv);
+        std::perror("lanecast_bench: re-exec with OMP_WAIT_POLICY=active failed; continuing");
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+    if (!lanecast::bench::embree_available())
+        std::fprintf(stderr, "lanecast_bench: built without Embree 3: no embree rows\n");
+    lanecast::bench::register_render_benchmarks();
+    lanecast::bench::register_intersect_benchmarks();
+    lanecast::bench::register_render_sweep();
+    lanecast::bench::register_intersect_sweep();
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
