@@ -91,25 +91,28 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
         bin_spheres(g, BinInput<T>{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), a.sid.data(), v.key.data(),
                                    v.rects.data(), v.rects.size()}, v.scratch, tiled);
     }
-    const int tiles = g.nx * g.ny;
+    // Work items are whole rows of tiles: a thread's pixels are then whole image rows, and no
+    // cache line of the outputs is written by two threads (8-pixel-wide tiles would share them).
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         OrthoTile<T> tl{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data(),
                         nullptr, nullptr, a.view.spheres.n, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
                         vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
-#pragma omp for schedule(dynamic, 4)
-        for (int t = 0; t < tiles; ++t) {
-            const int tx = t % g.nx, ty = t / g.nx;
-            tl.c0 = tx * kTileCols, tl.r0 = ty * kTileRows;
-            tl.w = std::min(kTileCols, vp.hres - tl.c0), tl.h = std::min(kTileRows, vp.vres - tl.r0);
-            if (binning) {
-                const std::size_t e = tiled.start[std::size_t(t)];
-                tl.cx = tiled.cx.data() + e, tl.cy = tiled.cy.data() + e, tl.fz = tiled.fz.data() + e;
-                tl.r2 = tiled.r2.data() + e, tl.lower = tiled.lower.data() + e, tl.id = tiled.id.data() + e;
-                tl.row0 = tiled.row0.data() + e, tl.row1 = tiled.row1.data() + e;
-                tl.ns = tiled.start[std::size_t(t) + 1] - e;
+#pragma omp for schedule(dynamic, 1)
+        for (int ty = 0; ty < g.ny; ++ty) {
+            for (int tx = 0; tx < g.nx; ++tx) {
+                const int t = ty * g.nx + tx;
+                tl.c0 = tx * kTileCols, tl.r0 = ty * kTileRows;
+                tl.w = std::min(kTileCols, vp.hres - tl.c0), tl.h = std::min(kTileRows, vp.vres - tl.r0);
+                if (binning) {
+                    const std::size_t e = tiled.start[std::size_t(t)];
+                    tl.cx = tiled.cx.data() + e, tl.cy = tiled.cy.data() + e, tl.fz = tiled.fz.data() + e;
+                    tl.r2 = tiled.r2.data() + e, tl.lower = tiled.lower.data() + e, tl.id = tiled.id.data() + e;
+                    tl.row0 = tiled.row0.data() + e, tl.row1 = tiled.row1.data() + e;
+                    tl.ns = tiled.start[std::size_t(t) + 1] - e;
+                }
+                k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0](tl);
             }
-            k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0](tl);
         }
     }
 }
