@@ -11,6 +11,5 @@ add_executable(lanecast_error_report
   variants.cpp
   timing.cpp
   tables.cpp
-  plot_svg.cpp
-  atomic_write.cpp)
-target_link_libraries(lanecast_error_report PRIVATE lanecast::numerics CLI11::CLI11 lanecast::warnings)
+  plot_svg.cpp)
+target_link_libraries(lanecast_error_report PRIVATE lanecast::numerics lanecast::scenefile CLI11::CLI11 lanecast::warnings)

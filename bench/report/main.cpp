@@ -2,9 +2,10 @@
 // and coherent orthographic packets) the ns per ray–object test and the error metrics on
 // every stiff-case family against the __float128 reference (DESIGN.md §8). Prints a Markdown
 // table; with --out DIR also writes DIR/error_vs_time.csv and DIR/error_vs_time.svg.
-#include "atomic_write.hpp"
 #include "report_rows.hpp"
 #include "variants.hpp"
+
+#include <scenefile/atomic_file.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
     const std::filesystem::path dir(out_dir);
     for (const auto& [name, text] : {std::pair{"error_vs_time.csv", report::csv(*rows)},
                                      std::pair{"error_vs_time.svg", report::svg(*rows)}})
-        if (const std::string err = report::write_atomic((dir / name).string(), text); !err.empty()) return fail(err, 1);
+        if (const auto err = lanecast::scenefile::write_file_atomic((dir / name).string(), text)) return fail(*err, 1);
     std::printf("\nwrote %s and %s\n", (dir / "error_vs_time.csv").c_str(), (dir / "error_vs_time.svg").c_str());
     return 0;
 }
