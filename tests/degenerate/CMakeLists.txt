@@ -1,1 +1,2 @@
 lanecast_add_test(degenerate_test degenerate_test.cpp)
+target_link_libraries(degenerate_test PRIVATE lanecast::scenefile)

@@ -2,6 +2,7 @@
 // identical, objects far outside the view. Expected: correct answers, no crash, and the
 // renderer's binned path equal to a brute-force cast of the same pixel rays.
 #include <lanecast/lanecast.hpp>
+#include <scenefile/random_scene.hpp>
 
 #include <gtest/gtest.h>
 
@@ -11,18 +12,6 @@
 namespace {
 
 using namespace lanecast;
-
-// splitmix64: a tiny portable generator, so the scenes are the same everywhere.
-struct Rng {
-    std::uint64_t s;
-    double uniform(double lo, double hi) {
-        std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        z ^= z >> 31;
-        return lo + (hi - lo) * double(z >> 11) * 0x1.0p-53;
-    }
-};
 
 // The frame's pixel rays cast through the stream entry point (every object, id order).
 template <class T>
@@ -84,7 +73,7 @@ TEST(Degenerate, ZeroObjects) {
 
 TEST(Degenerate, OneMillionSpheres) {
     SceneBuilder b;
-    Rng rng{7};
+    lanecast::scenefile::SplitMix64 rng{7};
     for (int i = 0; i < 1'000'000; ++i)
         b.add(SphereDesc{{rng.uniform(-100, 100), rng.uniform(-100, 100), rng.uniform(-200, 50)}, rng.uniform(0.05, 0.2),
                          {1, 1, 1}});
