@@ -80,7 +80,7 @@ TEST(Degenerate, OneMillionSpheres) {
     const auto scene = b.build();
     ASSERT_TRUE(scene) << scene.error();
     EXPECT_EQ(scene->size(), 1'000'000u);
-    const ViewPlane vp{48, 40, 4.0, 1.0, 100.0};  // covers the whole window coarsely
+    const ViewPlane vp{24, 20, 8.0, 1.0, 100.0};  // covers the whole window coarsely (and cheaply under ASan)
     const std::size_t hits = expect_render_matches_cast<float>(*scene, vp);
     EXPECT_GT(hits, 0u);
     EXPECT_EQ(expect_render_matches_cast<double>(*scene, vp), hits);
