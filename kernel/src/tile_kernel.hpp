@@ -13,6 +13,14 @@ namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
 
+/// A vector store of two full rows of display bytes (16 lanes = 2 rows × 8 pixels), for ISAs
+/// that have one: specialized in tile_store_avx512.hpp, which isa_avx512.cpp includes first.
+template <class Arch>
+struct WideByteStore {
+    static constexpr bool available = false;
+    static void two_rows(const std::uint8_t*, const std::int32_t*, std::uint8_t*, std::uint8_t*) noexcept {}
+};
+
 /// Writes one vector's lanes (`bits`) to the frame: lane l is pixel (r0 + r + l / BW,
 /// c0 + c + l % BW). Runs of 8 contiguous pixels are written with plain loops the compiler
 /// vectorizes (widening float t to double).
@@ -37,6 +45,15 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
     std::int32_t* const id_out = tl.id_out;
     const std::uint8_t* const palette = tl.palette8;
     std::uint8_t* const rgb8 = tl.rgb8_out;
+    bool bytes_done = false;
+    if constexpr (WideByteStore<Arch>::available && W == 16) {
+        if (rgb8 != nullptr && bits == 0xFFFFu) {
+            const int y = tl.r0 + r, x = tl.c0 + c;
+            std::uint8_t* row0 = rgb8 + (std::size_t(tl.vres - 1 - y) * std::size_t(tl.hres) + std::size_t(x)) * 3;
+            WideByteStore<Arch>::two_rows(palette, ids, row0, row0 - std::size_t(tl.hres) * 3);
+            bytes_done = true;
+        }
+    }
     for (int row = 0; row < W / BW; ++row) {
         const unsigned run = (bits >> (row * BW)) & ((1u << BW) - 1u);
         if (run == 0) continue;
@@ -54,7 +71,7 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
         if (id_out != nullptr)
             for (int l = 0; l < BW; ++l)
                 if ((run >> l) & 1u) id_out[px + std::size_t(l)] = lane_id[l];
-        if (rgb8 != nullptr) {
+        if (rgb8 != nullptr && !bytes_done) {
             std::uint8_t* dst = rgb8 + (std::size_t(tl.vres - 1 - y) * std::size_t(tl.hres) + std::size_t(x)) * 3;
             // palette has 4 bytes per entry (the 4th is padding): a whole run is written with
             // overlapping 4-byte stores, each overwritten by the next pixel's, the last with 3.
