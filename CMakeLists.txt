@@ -14,8 +14,16 @@ if(PROJECT_IS_TOP_LEVEL)
     set(CMAKE_BUILD_TYPE Release)
   endif()
 endif()
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-include(LanecastWarnings)
+
+# One interface target carries the project's warnings and floating-point contract.
+# -ffp-contract=off: no fused multiply-add unless written, so kernel, reference and every
+# ISA round the same way and equivalence bounds mean the same on every compiler.
+# -ffast-math is never used.
+add_library(lanecast_warnings INTERFACE)
+add_library(lanecast::warnings ALIAS lanecast_warnings)
+target_compile_options(lanecast_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -ffp-contract=off)
+
 if(LANECAST_BUILD_TESTS)
   enable_testing()
 endif()

@@ -44,7 +44,7 @@ install(TARGETS lanecast_kernel EXPORT lanecastTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/lanecast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT lanecastTargets NAMESPACE lanecast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lanecast)
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lanecastConfig.cmake.in
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/lanecastConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/lanecastConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lanecast)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lanecastConfigVersion.cmake
