@@ -31,23 +31,32 @@ std::string check_view(const ViewPlane& vp, Precision p) {
     return "";
 }
 
+// What every render entry checks: a valid view and options, a precision the scene was built for.
+Status admit(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt) {
+    if (!check_view(vp, opt.precision).empty() || opt.threads < 0) return Status::invalid_argument;
+    const bool built = opt.precision == Precision::f32 ? m.has_float : m.has_double;
+    return built ? Status::ok : Status::unsupported_precision;
+}
+
+int thread_count(const RenderOptions& opt) { return opt.threads > 0 ? opt.threads : omp_get_num_procs(); }
+
+void hit_pass(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt, const detail::HitTargets& out) {
+    if (opt.precision == Precision::f32)
+        detail::render_hits<float>(m, vp, opt, thread_count(opt), out);
+    else
+        detail::render_hits<double>(m, vp, opt, thread_count(opt), out);
+}
+
 }  // namespace
 
 Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
-    if (!check_view(vp, opt.precision).empty() || opt.threads < 0) return Status::invalid_argument;
     const Scene::Impl& m = scene.impl();
-    const bool f32 = opt.precision == Precision::f32;
-    if (f32 ? !m.has_float : !m.has_double) return Status::unsupported_precision;
-    const int threads = opt.threads > 0 ? opt.threads : omp_get_num_procs();
+    if (const Status s = admit(m, vp, opt); s != Status::ok) return s;
     const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
     frame.hres = vp.hres, frame.vres = vp.vres;
     frame.id.resize(n), frame.t.resize(n), frame.rgb.resize(n);
-    const detail::HitTargets out{frame.t.data(), frame.id.data(), nullptr, nullptr};
-    if (f32)
-        detail::render_hits<float>(m, vp, opt, threads, out);
-    else
-        detail::render_hits<double>(m, vp, opt, threads, out);
-    detail::shade(m, vp, opt.tracer, threads, frame);
+    hit_pass(m, vp, opt, {frame.t.data(), frame.id.data(), nullptr, nullptr});
+    detail::shade(m, vp, opt.tracer, thread_count(opt), frame);
     return Status::ok;
 }
 
@@ -58,22 +67,15 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
         image = display(frame, vp.gamma, tone);
         return Status::ok;
     }
-    if (!check_view(vp, opt.precision).empty() || opt.threads < 0) return Status::invalid_argument;
     const Scene::Impl& m = scene.impl();
-    const bool f32 = opt.precision == Precision::f32;
-    if (f32 ? !m.has_float : !m.has_double) return Status::unsupported_precision;
-    const int threads = opt.threads > 0 ? opt.threads : omp_get_num_procs();
+    if (const Status s = admit(m, vp, opt); s != Status::ok) return s;
     // Tone mapping and gamma act on each colour alone: map the palette, not the pixels.
     const bool usual = vp.gamma == 1.0 && tone == ToneMap::max_to_one;
     const std::vector<std::uint8_t> other = usual ? std::vector<std::uint8_t>{} : detail::display_palette(m.palette, vp.gamma, tone);
     const std::vector<std::uint8_t>& palette8 = usual ? m.palette8 : other;
     image.width = vp.hres, image.height = vp.vres;
     image.rgb.resize(std::size_t(vp.hres) * std::size_t(vp.vres) * 3);
-    const detail::HitTargets out{nullptr, nullptr, palette8.data(), image.rgb.data()};
-    if (f32)
-        detail::render_hits<float>(m, vp, opt, threads, out);
-    else
-        detail::render_hits<double>(m, vp, opt, threads, out);
+    hit_pass(m, vp, opt, {nullptr, nullptr, palette8.data(), image.rgb.data()});
     return Status::ok;
 }
 
