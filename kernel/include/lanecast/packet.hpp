@@ -1,6 +1,7 @@
 #pragma once
 /// \file packet.hpp
 /// Rays and hits in structure-of-arrays packets of 8 lanes, and single rays for streams.
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -58,6 +59,47 @@ template <class T>
 struct Hit {
     T t = std::numeric_limits<T>::infinity();
     std::int32_t id = -1;
+};
+
+/// A ray's interval (docs/design.md §14): a root is accepted only if tmin < t < tmax.
+/// Without an interval a ray has tmin = the scene's epsilon and tmax = +inf. A NaN bound or
+/// tmin >= tmax makes the ray a miss (and never occluded).
+template <class T>
+struct Interval {
+    T tmin = 0;
+    T tmax = std::numeric_limits<T>::infinity();
+};
+
+/// The intervals of a packet's 8 rays, SoA like the packet.
+template <class T>
+struct alignas(64) IntervalPacket {
+    T tmin[8], tmax[8];
+};
+
+/// Any number of rays read in place from the host's arrays (no copy): ray i has origin
+/// origin[i·stride + 0..2] and direction direction[i·stride + 0..2]. Two (R, 3) arrays have
+/// stride 3; rows `ox,oy,oz,dx,dy,dz[,tmin,tmax]` have stride 6 (or 8) with direction =
+/// origin + 3. `tmin`/`tmax`, when not null, give ray i's interval at tmin[i·interval_stride]
+/// (a null tmin means the scene's epsilon, a null tmax +inf).
+template <class T>
+struct RayStream {
+    const T* origin = nullptr;
+    const T* direction = nullptr;
+    std::size_t count = 0;
+    std::size_t stride = 3;
+    const T* tmin = nullptr;
+    const T* tmax = nullptr;
+    std::size_t interval_stride = 1;
+};
+
+/// Where a stream's nearest hits go: ray i's t at t[i·t_stride], id at id[i·id_stride]
+/// (-1 and +inf on a miss). Either pointer may be null when that output is not wanted.
+template <class T>
+struct HitStream {
+    T* t = nullptr;
+    std::int32_t* id = nullptr;
+    std::size_t t_stride = 1;
+    std::size_t id_stride = 1;
 };
 
 }  // namespace lanecast

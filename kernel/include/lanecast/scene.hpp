@@ -6,6 +6,7 @@
 #include <lanecast/vec3.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -30,6 +31,11 @@ enum class Isa { best, sse4_2, avx2, avx512 };
 [[nodiscard]] const char* to_string(Isa isa) noexcept;
 /// The ISAs this CPU can run, narrowest first (always contains sse4_2 on x86-64).
 [[nodiscard]] std::vector<Isa> supported_isas();
+
+/// The acceleration structure over the spheres (docs/design.md §12). `automatic` builds a BVH
+/// when the scene has more spheres than the measured crossover; `none` and `bvh` force it.
+/// It changes speed only: every query returns the same id and the same t bits either way.
+enum class Accel { automatic, none, bvh };
 
 /// A sphere as described by the host.
 struct SphereDesc {
@@ -59,6 +65,10 @@ public:
     SceneBuilder& background(Color c);
     /// Force an ISA; the default `best` honours LANECAST_ISA.
     SceneBuilder& isa(Isa i);
+    /// Choose the acceleration structure (default `automatic`).
+    SceneBuilder& accel(Accel a);
+    /// Reserve room for `n` objects (a host adding millions avoids regrowth).
+    SceneBuilder& reserve(std::size_t n);
 
     /// Validates every object. Errors name the object index, its kind and the field,
     /// e.g. "object 2 (plane): normal: must be non-zero and finite". A scene whose values
@@ -76,6 +86,7 @@ private:
     Quadratic quadratic_ = Quadratic::stable;
     Color background_{};
     Isa isa_ = Isa::best;
+    Accel accel_ = Accel::automatic;
     friend class Scene;
 };
 
@@ -96,8 +107,9 @@ public:
     [[nodiscard]] Isa isa() const noexcept;  ///< the ISA actually chosen (never `best`)
     [[nodiscard]] bool supports_float() const noexcept;
     [[nodiscard]] bool supports_double() const noexcept;
-    /// The kernel variant chosen for this scene, e.g.
-    /// "isa=avx512 quadratic=stable objects=35 spheres=35 planes=0 kernel=spheres-only".
+    /// The kernel variant chosen for this scene, e.g. "isa=avx512 quadratic=stable objects=35
+    /// spheres=35 planes=0 kernel=spheres-only precisions=float,double accel=none" or, above the
+    /// crossover, "... accel=bvh8 nodes=N leaves=M".
     [[nodiscard]] std::string describe() const;
 
     /// Nearest hit per active lane. Inactive lanes get a miss and are not read.
@@ -114,6 +126,43 @@ public:
     /// Any number of rays; `hits.size()` must equal `rays.size()`.
     template <class T>
     [[nodiscard]] Status intersect(std::span<const Ray<T>> rays, std::span<Hit<T>> hits) const noexcept;
+
+    /// Nearest hit with a per-ray interval: a root counts only if tmin < t < tmax (§14).
+    template <class T>
+    [[nodiscard]] Status intersect(const RayPacket<T>& rays, const IntervalPacket<T>& intervals,
+                                   HitPacket<T>& hits, LaneMask active = kAllLanes,
+                                   HitGeometry<T>* geometry = nullptr) const noexcept;
+    /// Stream with intervals; all three spans have the same length.
+    template <class T>
+    [[nodiscard]] Status intersect(std::span<const Ray<T>> rays, std::span<const Interval<T>> intervals,
+                                   std::span<Hit<T>> hits) const noexcept;
+    /// Stream read in place from the host's arrays (RayStream, HitStream).
+    template <class T>
+    [[nodiscard]] Status intersect(const RayStream<T>& rays, const HitStream<T>& hits) const noexcept;
+
+    /// Occlusion (any hit): bit l of `occluded` is set iff active lane l hits some object with
+    /// epsilon < t < +inf (or within its interval). Equals (nearest t < tmax) on every ray; the
+    /// traversal stops once every active lane is occluded. Inactive lanes come back 0.
+    template <class T>
+    [[nodiscard]] Status occluded(const RayPacket<T>& rays, LaneMask& occluded,
+                                  LaneMask active = kAllLanes) const noexcept;
+    template <class T>
+    [[nodiscard]] Status occluded(const RayPacket<T>& rays, const IntervalPacket<T>& intervals,
+                                  LaneMask& occluded, LaneMask active = kAllLanes) const noexcept;
+    /// Stream occlusion: occluded[i] = 1 or 0; the spans have the same length.
+    template <class T>
+    [[nodiscard]] Status occluded(std::span<const Ray<T>> rays, std::span<std::uint8_t> occluded) const noexcept;
+    template <class T>
+    [[nodiscard]] Status occluded(std::span<const Ray<T>> rays, std::span<const Interval<T>> intervals,
+                                  std::span<std::uint8_t> occluded) const noexcept;
+    /// Stream occlusion read in place: out[i] = 1 or 0 for i < rays.count.
+    template <class T>
+    [[nodiscard]] Status occluded(const RayStream<T>& rays, std::uint8_t* out) const noexcept;
+
+    /// The acceleration structure actually built (`none` or `bvh`, never `automatic`).
+    [[nodiscard]] Accel accel() const noexcept;
+    /// Bytes held by the scene (SoA arrays, descriptions, palette, BVH).
+    [[nodiscard]] std::size_t memory_bytes() const noexcept;
 
     struct Impl;  ///< SoA storage and dispatch table (kernel/src)
     [[nodiscard]] const Impl& impl() const noexcept { return *impl_; }
