@@ -30,6 +30,9 @@ endif()
 
 add_subdirectory(kernel)
 add_subdirectory(scalar_ref)
+if(LANECAST_BUILD_TESTS OR LANECAST_BUILD_BENCH)
+  add_subdirectory(numerics)  # lanecast::numerics: shared by tests/stiff and bench/report
+endif()
 if(LANECAST_BUILD_EXAMPLES OR LANECAST_BUILD_TESTS OR LANECAST_BUILD_FUZZERS)
   add_subdirectory(examples)
 endif()

@@ -1,9 +1,6 @@
 # lanecast_error_report: error against run time for every variant (DESIGN.md §8).
-# The families, quad reference and metrics are lanecast::numerics (numerics/), shared with
-# tests/stiff; whichever of the two directories CMake reaches first adds it.
-if(NOT TARGET lanecast::numerics)
-  add_subdirectory(numerics)
-endif()
+# The families, quad reference and metrics are lanecast::numerics (top-level numerics/),
+# shared with tests/stiff.
 
 find_package(CLI11 REQUIRED)
 add_executable(lanecast_error_report

@@ -1,9 +1,5 @@
-# Stiff-case suite (DESIGN.md §8). The case families, quad reference and metrics live in
-# lanecast::numerics, defined under bench/report/numerics so that the error report can be
-# built without the tests; add it from there unless bench/ already did.
-if(NOT TARGET lanecast::numerics)
-  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../bench/report/numerics ${CMAKE_BINARY_DIR}/numerics)
-endif()
+# Stiff-case suite (DESIGN.md §8). The case families, quad reference and metrics are
+# lanecast::numerics (top-level numerics/, added by the top-level CMakeLists).
 
 lanecast_add_test(stiff_test
   stiff_cache.cpp

@@ -1,7 +1,7 @@
 # lanecast_numerics (lanecast::numerics): the stiff-case families of DESIGN.md §8, the
 # __float128 reference adapter and the error metrics. Shared by the error report
-# (bench/report) and the stiff-case tests (tests/stiff); whichever directory CMake reaches
-# first adds it (tests/ comes before bench/ in the top level, and either may be disabled).
+# (bench/report) and the stiff-case tests (tests/stiff); the top-level CMakeLists adds it
+# when either is built.
 add_library(lanecast_numerics STATIC
   src/sampling.cpp
   src/families.cpp
