@@ -21,6 +21,8 @@ add_library(lanecast_kernel
   src/scene.cpp
   src/bins.cpp
   src/ortho_render.cpp
+  src/camera.cpp
+  src/pinhole_packets.cpp
   src/tracers.cpp
   src/render.cpp
   src/display.cpp

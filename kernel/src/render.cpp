@@ -1,5 +1,7 @@
 // lanecast::render: validates the view, runs the hit pass, then the tracer turns hits into colours.
 #include "ortho_render.hpp"
+#include "pinhole_basis.hpp"
+#include "pinhole_render.hpp"
 #include "display_map.hpp"
 #include "tracers.hpp"
 
@@ -34,6 +36,7 @@ std::string check_view(const ViewPlane& vp, Precision p) {
 // What every render entry checks: a valid view and options, a precision the scene was built for.
 Status admit(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt) {
     if (!check_view(vp, opt.precision).empty() || opt.threads < 0) return Status::invalid_argument;
+    if (!detail::check_camera_for(opt.camera, vp, opt.precision == Precision::f32).empty()) return Status::invalid_argument;
     const bool built = opt.precision == Precision::f32 ? m.has_float : m.has_double;
     return built ? Status::ok : Status::unsupported_precision;
 }
@@ -41,6 +44,13 @@ Status admit(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt
 int thread_count(const RenderOptions& opt) { return opt.threads > 0 ? opt.threads : omp_get_num_procs(); }
 
 void hit_pass(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt, const detail::HitTargets& out) {
+    if (opt.camera.projection == Projection::pinhole) {
+        if (opt.precision == Precision::f32)
+            detail::render_hits_pinhole<float>(m, vp, opt, thread_count(opt), out);
+        else
+            detail::render_hits_pinhole<double>(m, vp, opt, thread_count(opt), out);
+        return;
+    }
     if (opt.precision == Precision::f32)
         detail::render_hits<float>(m, vp, opt, thread_count(opt), out);
     else
@@ -56,7 +66,7 @@ Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const 
     frame.hres = vp.hres, frame.vres = vp.vres;
     frame.id.resize(n), frame.t.resize(n), frame.rgb.resize(n);
     hit_pass(m, vp, opt, {frame.t.data(), frame.id.data(), nullptr, nullptr});
-    detail::shade(m, vp, opt.tracer, thread_count(opt), frame);
+    detail::shade(m, vp, opt.camera, opt.tracer, thread_count(opt), frame);
     return Status::ok;
 }
 
@@ -82,6 +92,8 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
 Expected<Frame> render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
     if (const std::string err = check_view(vp, opt.precision); !err.empty()) return Expected<Frame>::failure(err);
     if (opt.threads < 0) return Expected<Frame>::failure("threads: must be >= 0");
+    if (const std::string err = detail::check_camera_for(opt.camera, vp, opt.precision == Precision::f32); !err.empty())
+        return Expected<Frame>::failure(err);
     Frame frame;
     if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok)
         return Expected<Frame>::failure(std::string("render: ") + to_string(s));

@@ -24,14 +24,16 @@ Color id_color(int id) {
 }
 
 // Unit outward normal at the hit of pixel (r, c), mapped from [−1, 1] to [0, 1].
-Color normal_color(const Scene::Impl& m, const ViewPlane& vp, int r, int c, int id, double t) {
+Color normal_color(const Scene::Impl& m, const ViewPlane& vp, const Camera& cam, int r, int c, int id, double t) {
     const auto& o = m.objects[std::size_t(id)];
     double nx, ny, nz;
     if (o.is_sphere) {
-        const double x = vp.pixel_size * (c - 0.5 * vp.hres + 0.5), y = vp.pixel_size * (r - 0.5 * vp.vres + 0.5);
-        nx = (x - o.sphere.center.x) / o.sphere.radius;
-        ny = (y - o.sphere.center.y) / o.sphere.radius;
-        nz = (vp.zw - t - o.sphere.center.z) / o.sphere.radius;
+        // The hit point o + t d of the pixel's ray (orthographic: d = (0, 0, −1)).
+        Ray<double> ray{vp.pixel_size * (c - 0.5 * vp.hres + 0.5), vp.pixel_size * (r - 0.5 * vp.vres + 0.5), vp.zw, 0, 0, -1};
+        if (cam.projection == Projection::pinhole) ray = pinhole_ray<double>(cam.pinhole, vp, r, c);
+        nx = (ray.ox + t * ray.dx - o.sphere.center.x) / o.sphere.radius;
+        ny = (ray.oy + t * ray.dy - o.sphere.center.y) / o.sphere.radius;
+        nz = (ray.oz + t * ray.dz - o.sphere.center.z) / o.sphere.radius;
     } else {
         nx = o.plane.normal.x, ny = o.plane.normal.y, nz = o.plane.normal.z;
     }
@@ -41,7 +43,7 @@ Color normal_color(const Scene::Impl& m, const ViewPlane& vp, int r, int c, int 
 
 }  // namespace
 
-void shade(const Scene::Impl& m, const ViewPlane& vp, Tracer tracer, int threads, Frame& f) {
+void shade(const Scene::Impl& m, const ViewPlane& vp, const Camera& cam, Tracer tracer, int threads, Frame& f) {
     if (tracer == Tracer::colour) {  // the common case: one table lookup per pixel
         const Color* palette = m.palette.data();
         const std::size_t n = f.id.size();
@@ -70,7 +72,7 @@ void shade(const Scene::Impl& m, const ViewPlane& vp, Tracer tracer, int threads
                     f.rgb[px] = {g, g, g};
                     break;
                 }
-                case Tracer::normal: f.rgb[px] = normal_color(m, vp, r, c, id, f.t[px]); break;
+                case Tracer::normal: f.rgb[px] = normal_color(m, vp, cam, r, c, id, f.t[px]); break;
                 case Tracer::id: f.rgb[px] = id_color(id); break;
             }
         }

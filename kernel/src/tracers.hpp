@@ -6,7 +6,7 @@
 
 namespace lanecast::detail {
 
-/// Fills frame.rgb from frame.id and frame.t.
-void shade(const Scene::Impl& scene, const ViewPlane& vp, Tracer tracer, int threads, Frame& frame);
+/// Fills frame.rgb from frame.id and frame.t (the normal tracer recasts each pixel's ray of `camera`).
+void shade(const Scene::Impl& scene, const ViewPlane& vp, const Camera& camera, Tracer tracer, int threads, Frame& frame);
 
 }  // namespace lanecast::detail

@@ -39,3 +39,10 @@ lanecast_add_test(kernel_render_test
   render_display_test.cpp
   render_frame_test.cpp)
 target_link_libraries(kernel_render_test PRIVATE lanecast_kernel_test_support lanecast::scenefile)
+
+lanecast_add_test(kernel_pinhole_test
+  render_support.cpp
+  pinhole_support.cpp
+  pinhole_validation_test.cpp
+  pinhole_equivalence_test.cpp)
+target_link_libraries(kernel_pinhole_test PRIVATE lanecast_kernel_test_support lanecast::scenefile)

@@ -4,6 +4,7 @@
 #include <lanecast/scene.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace lanecast {
@@ -29,12 +30,50 @@ enum class ToneMap { max_to_one, clamp_to_colour };
 
 enum class Precision { f32, f64 };
 
+/// The pinhole camera of Suffern ch. 8 (docs/design.md §13): eye e, look-at point l, up vector,
+/// view-plane distance d and zoom z. w = (e − l)/|e − l|, u = (up × w)/|up × w|, v = w × u;
+/// pixel (r, c) of the view plane (hres × vres, pixel size s) has x = (s/z)(c − hres/2 + 0.5),
+/// y = (s/z)(r − vres/2 + 0.5) (row 0 = bottom) and the ray o = e, direction x u + y v − d w,
+/// normalized (see pinhole_ray for the exact rounding).
+struct PinholeCamera {
+    Vec3 eye{0, 0, 500};
+    Vec3 look_at{};
+    Vec3 up{0, 1, 0};
+    double distance = 400;  ///< d, finite and > 0
+    double zoom = 1;        ///< z, finite and > 0
+};
+
+/// Which camera a render uses: the chapter's orthographic view plane (rays along −z from
+/// z = zw, docs/design.md §10) or the pinhole camera (its rays share the eye as origin).
+enum class Projection { orthographic, pinhole };
+
+/// The camera of a render. `pinhole` is read only when projection == pinhole; the view plane's
+/// zw applies to the orthographic projection only.
+struct Camera {
+    Projection projection = Projection::orthographic;
+    PinholeCamera pinhole{};
+};
+
 struct RenderOptions {
     Precision precision = Precision::f32;
     Tracer tracer = Tracer::colour;
     int threads = 0;       ///< 0 = all cores
     bool binning = true;   ///< bin spheres into screen tiles (same answers, faster)
+    Camera camera{};       ///< orthographic by default
 };
+
+/// Why `camera` cannot render (one line, e.g. "camera: eye equals look_at"), or "" when it can.
+/// A pinhole camera is refused when e = l, up is zero, not finite or parallel to w, any
+/// coordinate is not finite, or d or z is not finite and > 0.
+[[nodiscard]] std::string check_camera(const Camera& camera);
+
+/// The ray of pixel (row, column) of a pinhole view in precision T (float or double), exactly
+/// as the renderer casts it: u, v, w computed in double and rounded to T; x and y computed in
+/// double and rounded to T; then, in T and in this order, D = (x·u + y·v) − (d·w) per
+/// component (d·w rounded from double), a = (Dx² + Dy²) + Dz², direction D · (1/√a).
+/// Precondition: check_camera(camera) is empty and the view plane is valid.
+template <class T>
+[[nodiscard]] Ray<T> pinhole_ray(const PinholeCamera& camera, const ViewPlane& vp, int row, int column);
 
 /// The per-pixel result of a render, row 0 = bottom row, left to right.
 struct Frame {
@@ -50,10 +89,10 @@ struct Image8 {
     std::vector<std::uint8_t> rgb;
 };
 
-/// Renders `scene` through `vp`. Fails with a message on an invalid view plane
+/// Renders `scene` through `vp` with `opt.camera`. Fails with a message on an invalid view plane
 /// (hres, vres > 0, pixel_size finite > 0, gamma finite > 0, zw finite; for float, pixel
-/// size and origins within float's range) or an
-/// unsupported precision.
+/// size and origins within float's range), an invalid camera (check_camera) or an
+/// unsupported precision. render_into and render_image return Status::invalid_argument then.
 [[nodiscard]] Expected<Frame> render(const Scene& scene, const ViewPlane& vp,
                                      const RenderOptions& opt = {});
 

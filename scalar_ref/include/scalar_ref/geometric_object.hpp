@@ -18,7 +18,19 @@ public:
     /// returns true, writes the root to `tmin` and sr.normal / sr.local_hit_point for it,
     /// and nothing else. Otherwise returns false and writes nothing. `sr.w` must be a
     /// complete World (include <scalar_ref/world.hpp>).
-    virtual bool hit(const Ray<Real>& ray, Real& tmin, ShadeRec<Real>& sr) const = 0;
+    bool hit(const Ray<Real>& ray, Real& tmin, ShadeRec<Real>& sr) const {
+        return hit(ray, sr.w.epsilon, ref_infinity<Real>(), tmin, sr);
+    }
+
+    /// The bounded query (docs/design.md §14): as above with the interval t_lo < t < t_hi in
+    /// place of epsilon < t < +inf (a sphere: its smaller root if inside, else its larger).
+    /// A NaN bound or t_lo >= t_hi accepts nothing. Writes `t` and sr's geometry on a hit only.
+    virtual bool hit(const Ray<Real>& ray, Real t_lo, Real t_hi, Real& t, ShadeRec<Real>& sr) const = 0;
+
+    /// Suffern ch. 16's shadow_hit with an interval: whether the ray hits the object with
+    /// t_lo < t < t_hi (the same root rule as hit, so shadow_hit is true exactly when hit is);
+    /// writes that root to `t` on a hit. No shading record is touched.
+    virtual bool shadow_hit(const Ray<Real>& ray, Real t_lo, Real t_hi, Real& t) const = 0;
 
     /// The object's flat colour.
     [[nodiscard]] RGBColor get_color() const { return color; }
@@ -32,10 +44,10 @@ protected:
     GeometricObject(const GeometricObject&) = default;
     GeometricObject& operator=(const GeometricObject&) = default;
 
-    /// The acceptance test of DESIGN.md §5, strict on both sides: epsilon < t < +inf.
-    /// NaN fails both comparisons, so a NaN root is never a hit.
-    [[nodiscard]] static bool accepted(Real t, Real epsilon) {
-        return epsilon < t && t < ref_infinity<Real>();
+    /// The acceptance test of DESIGN.md §5 / §14, strict on both sides: t_lo < t < t_hi.
+    /// NaN (in t or a bound) fails the comparisons, so it is never a hit.
+    [[nodiscard]] static bool accepted(Real t, Real t_lo, Real t_hi = ref_infinity<Real>()) {
+        return t_lo < t && t < t_hi;
     }
 
     RGBColor color = white;  ///< flat colour (chapter 3 only)

@@ -19,12 +19,20 @@ public:
     /// t = ((a − o)·n) / (d·n), eq. 3.4, evaluated in that order (difference, dot, dot, divide).
     /// A parallel ray (d·n = ±0) gives ±inf and a ray in the plane gives 0/0 = NaN; both
     /// fail the acceptance test, so no special case is needed (as the chapter argues).
-    bool hit(const Ray<Real>& ray, Real& tmin, ShadeRec<Real>& sr) const override {
-        const Real t = ((point - ray.o) * normal) / (ray.d * normal);
-        if (!this->accepted(t, sr.w.epsilon)) return false;
-        tmin = t;
+    /// With the interval t_lo < t < t_hi (docs/design.md §14).
+    bool hit(const Ray<Real>& ray, Real t_lo, Real t_hi, Real& tmin, ShadeRec<Real>& sr) const override {
+        if (!shadow_hit(ray, t_lo, t_hi, tmin)) return false;
         sr.normal = normal;
-        sr.local_hit_point = ray.o + t * ray.d;
+        sr.local_hit_point = ray.o + tmin * ray.d;
+        return true;
+    }
+    using GeometricObject<Real>::hit;
+
+    /// The same root as hit, without shading.
+    bool shadow_hit(const Ray<Real>& ray, Real t_lo, Real t_hi, Real& tmin) const override {
+        const Real t = ((point - ray.o) * normal) / (ray.d * normal);
+        if (!this->accepted(t, t_lo, t_hi)) return false;
+        tmin = t;
         return true;
     }
 

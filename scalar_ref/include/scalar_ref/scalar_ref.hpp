@@ -1,8 +1,10 @@
 #pragma once
 /// \file scalar_ref.hpp
 /// Everything of the scalar reference (the chapter's classes, DESIGN.md §7), in one include.
+#include <scalar_ref/camera.hpp>
 #include <scalar_ref/geometric_object.hpp>
 #include <scalar_ref/multiple_objects.hpp>
+#include <scalar_ref/pinhole.hpp>
 #include <scalar_ref/plane.hpp>
 #include <scalar_ref/quadratic.hpp>
 #include <scalar_ref/ray.hpp>

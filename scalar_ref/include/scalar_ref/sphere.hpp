@@ -21,16 +21,25 @@ public:
     /// Tries the smaller root, then the larger (DESIGN.md §5: the smaller if accepted, else
     /// the larger); for the accepted one writes tmin = t, sr.normal = (f + t d)/r and
     /// sr.local_hit_point = o + t d, per candidate as in the book.
-    bool hit(const Ray<Real>& ray, Real& tmin, ShadeRec<Real>& sr) const override {
+    /// With the interval t_lo < t < t_hi (docs/design.md §14) in place of epsilon < t < +inf.
+    bool hit(const Ray<Real>& ray, Real t_lo, Real t_hi, Real& tmin, ShadeRec<Real>& sr) const override {
+        if (!shadow_hit(ray, t_lo, t_hi, tmin)) return false;
+        const Vector3D<Real> f = ray.o - center;
+        sr.normal = (f + tmin * ray.d) / radius;
+        sr.local_hit_point = ray.o + tmin * ray.d;
+        return true;
+    }
+    using GeometricObject<Real>::hit;
+
+    /// The root hit would accept (smaller root first, then larger), without shading.
+    bool shadow_hit(const Ray<Real>& ray, Real t_lo, Real t_hi, Real& tmin) const override {
         const Vector3D<Real> f = ray.o - center;
         const SphereRoots<Real> roots =
             quadratic == Quadratic::textbook ? textbook_roots(f, ray.d, radius) : stable_roots(f, ray.d, radius);
         if (!roots.real) return false;
         for (const Real t : {roots.t0, roots.t1}) {
-            if (this->accepted(t, sr.w.epsilon)) {
+            if (this->accepted(t, t_lo, t_hi)) {
                 tmin = t;
-                sr.normal = (f + t * ray.d) / radius;
-                sr.local_hit_point = ray.o + t * ray.d;
                 return true;
             }
         }
