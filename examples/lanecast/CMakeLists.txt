@@ -1,13 +1,19 @@
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_executable(lanecast
   main.cpp
   choices.cpp
   common_options.cpp
   render_command.cpp
+  render_view.cpp
   cast_command.cpp
+  cast_kernel.cpp
+  cast_csv.cpp
+  cast_npy.cpp
   scenes_command.cpp)
-target_link_libraries(lanecast PRIVATE lanecast::scenefile lanecast::kernel CLI11::CLI11 lanecast::warnings)
+target_link_libraries(lanecast PRIVATE lanecast::scenefile lanecast::kernel CLI11::CLI11 Threads::Threads
+  lanecast::warnings)
 
 if(LANECAST_BUILD_EXAMPLES)
   include(GNUInstallDirs)

@@ -1,56 +1,85 @@
+// `lanecast cast`: rays from CSV or .npy, streamed through the kernel (docs/design.md §11, §14, §15).
+#include "cast_job.hpp"
 #include "choices.hpp"
 #include "commands.hpp"
 
-#include <scenefile/atomic_file.hpp>
-#include <scenefile/rays_csv.hpp>
+#include <scenefile/npy.hpp>
+#include <scenefile/output.hpp>
+#include <scenefile/text_file.hpp>
 
+#include <cerrno>
 #include <cstdio>
-#include <span>
-#include <vector>
+#include <cstring>
+#include <memory>
+#include <thread>
 
 namespace lanecast::cli {
 namespace {
 
-/// Hits of `rays` through the stream entry point, formatted one `id,t` line per ray.
-template <class T>
-Expected<std::string> cast_all(const Scene& scene, std::span<const Ray<T>> rays) {
-    std::vector<Hit<T>> hits(rays.size());
-    const Status status = scene.intersect(rays, std::span<Hit<T>>(hits));
-    if (status != Status::ok) return Expected<std::string>::failure(std::string("cast: ") + to_string(status));
-    return scenefile::format_hits(std::span<const Hit<T>>(hits));
-}
+using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+
+int close_unless_stdin(std::FILE* f) { return f == stdin ? 0 : std::fclose(f); }
 
 class CastCommand final : public Command {
 public:
     explicit CastCommand(CLI::App& app)
-        : Command(app.add_subcommand("cast", "intersect rays from a CSV file (ox,oy,oz,dx,dy,dz per line)")) {
-        add_scene_options(subcommand(), scene_, true);
-        subcommand().add_option("--rays", rays_, "rays file, one ox,oy,oz,dx,dy,dz per line")->required();
-        subcommand().add_option("-o,--output", output_, "hits file (id,t per line); default standard output");
+        : Command(app.add_subcommand("cast", "intersect rays (ox,oy,oz,dx,dy,dz[,tmin,tmax] per row) with a scene")) {
+        CLI::App& cmd = subcommand();
+        add_scene_options(cmd, scene_, true);
+        cmd.add_option("--rays", rays_, "rays file (CSV or .npy; - = standard input)")->required();
+        cmd.add_option("-o,--output", output_, "answers file (- = standard output, the default)")->capture_default_str();
+        format_ = cmd.add_option("--format", format_name_, "csv or npy (default: npy if --rays ends in .npy)")
+                      ->check(CLI::IsMember({"csv", "npy"}));
+        cmd.add_option("--query", query_, "nearest (id,t per ray) or occluded (1 or 0 per ray)")
+            ->check(CLI::IsMember({"nearest", "occluded"}))->capture_default_str();
+        cmd.add_option("--threads", threads_, "worker threads (0 = all cores)")
+            ->check(CLI::Range(0, 256))->capture_default_str();
     }
 
     int run() const override {
-        const auto loaded = load_and_build(scene_);
-        if (!loaded) return fail(loaded.error());
-        const auto rays = scenefile::load_rays_csv(rays_);
-        if (!rays) return fail(rays.error());
-        const Expected<std::string> text =
-            to_precision(scene_.precision) == Precision::f32
-                ? cast_all<float>(loaded->scene, scenefile::to_float(*rays))
-                : cast_all<double>(loaded->scene, *rays);
-        if (!text) return fail(text.error());
-        if (!output_.empty()) {
-            if (auto err = scenefile::write_file_atomic(output_, *text)) return fail(*err);
-            return 0;
+        if (scene_.scene == "-" && rays_ == "-")
+            return fail("--scene - and --rays -: only one input can be standard input");
+        const std::string origin = scenefile::input_name(rays_);
+        File in(rays_ == "-" ? stdin : std::fopen(rays_.c_str(), "rb"), &close_unless_stdin);
+        if (!in) return fail(origin + ": cannot open: " + std::strerror(errno));
+        const bool npy = format_->count() > 0 ? format_name_ == "npy" : rays_.ends_with(".npy");
+
+        SceneOptions scene = scene_;
+        std::optional<scenefile::NpyRays> header;
+        if (npy) {
+            auto h = scenefile::read_npy_rays_header(in.get(), origin);
+            if (!h) return fail(h.error());
+            const char* dtype = h->item_size == 4 ? "float" : "double";
+            if (precision_given() && scene.precision != dtype)
+                return fail("--precision " + scene.precision + ": " + origin + " holds " + dtype +
+                            " rays (an npy cast answers in the rays' own precision)");
+            scene.precision = dtype;
+            header = *h;
         }
-        const bool written = std::fwrite(text->data(), 1, text->size(), stdout) == text->size();
-        return written && std::fflush(stdout) == 0 ? 0 : fail("cannot write to standard output");
+        const auto loaded = load_and_build(scene);
+        if (!loaded) return fail(loaded.error());
+        auto out = scenefile::Output::open(output_);
+        if (!out) return fail(out.error());
+
+        const int threads = threads_ > 0 ? threads_ : int(std::max(1u, std::thread::hardware_concurrency()));
+        const CastJob job{loaded->scene, query_ == "occluded" ? Query::occluded : Query::nearest, threads,
+                          in.get(), origin, out.value()};
+        const auto err = npy ? cast_npy(job, *header) : cast_csv(job, to_precision(scene.precision));
+        if (err) return fail(*err);
+        if (auto commit_err = out.value().commit()) return fail(*commit_err);
+        return 0;
     }
 
 private:
+    [[nodiscard]] bool precision_given() const { return subcommand().get_option("--precision")->count() > 0; }
+
     SceneOptions scene_;
     std::string rays_;
-    std::string output_;
+    std::string output_ = "-";
+    CLI::Option* format_ = nullptr;
+    std::string format_name_ = "csv";
+    std::string query_ = "nearest";
+    int threads_ = 0;
 };
 
 }  // namespace

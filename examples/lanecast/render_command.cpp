@@ -1,8 +1,10 @@
+// `lanecast render` (docs/design.md §11, §13, §15).
 #include "choices.hpp"
 #include "commands.hpp"
+#include "render_view.hpp"
 
 #include <lanecast/render.hpp>
-#include <scenefile/atomic_file.hpp>
+#include <scenefile/output.hpp>
 #include <scenefile/png_writer.hpp>
 #include <scenefile/rays_csv.hpp>
 
@@ -31,99 +33,93 @@ CLI::Validator positive_finite() {
         "POSITIVE");
 }
 
-/// The best wall time of repeated renders, scene to display bytes (at most 20 runs or ~0.3 s):
-/// a first render also pays for thread start-up and first-touch page faults.
-struct Timing {
-    double best;
-    int runs;
-};
-
-Timing time_renders(const Scene& scene, const ViewPlane& view, const RenderOptions& options, ToneMap tone) {
-    Image8 image;
-    Timing t{1e300, 0};
-    double total = 0;
-    while (t.runs < 20 && total < 0.3) {
-        const auto start = std::chrono::steady_clock::now();
-        (void)render_image(image, scene, view, options, tone);
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        t.best = std::min(t.best, s), total += s, ++t.runs;
-    }
-    return t;
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 class RenderCommand final : public Command {
 public:
     explicit RenderCommand(CLI::App& app)
-        : Command(app.add_subcommand("render", "render a scene through its view plane to a PNG")) {
+        : Command(app.add_subcommand("render", "render a scene through its camera to a PNG")) {
         CLI::App& cmd = subcommand();
         add_scene_options(cmd, scene_, false);
-        cmd.add_option("-o,--output", output_, "PNG file (default: <scene name>.png)");
+        cmd.add_option("-o,--output", output_, "PNG file, - = standard output (default: <scene name>.png)");
         cmd.add_option("--tracer", tracer_, "colour, depth, normal or id")
             ->check(CLI::IsMember(tracer_names()))->capture_default_str();
         cmd.add_option("--tone", tone_, "tone mapping: max-to-one or clamp")
             ->check(CLI::IsMember(tone_names()))->capture_default_str();
         cmd.add_option("--threads", threads_, "worker threads (0 = all cores)")
             ->check(CLI::Range(0, 4096))->capture_default_str();
-        cmd.add_option("--hres", hres_, "override the view plane's columns")->check(CLI::Range(1, kMaxResolution));
-        cmd.add_option("--vres", vres_, "override the view plane's rows")->check(CLI::Range(1, kMaxResolution));
-        cmd.add_option("--pixel-size", pixel_size_, "override the pixel size")->check(positive_finite());
-        cmd.add_option("--hits", hits_, "also write id,t per pixel (bottom row first) to this CSV file");
+        cmd.add_option("--hres", view_.hres, "override the view plane's columns")->check(CLI::Range(1, kMaxResolution));
+        cmd.add_option("--vres", view_.vres, "override the view plane's rows")->check(CLI::Range(1, kMaxResolution));
+        cmd.add_option("--pixel-size", view_.pixel_size, "override the pixel size")->check(positive_finite());
+        cmd.add_option("--hits", hits_, "also write id,t per pixel (bottom row first) to this CSV file (- = stdout)");
+        cmd.add_option("--repeat", repeat_, "render N times and report the best time")
+            ->check(CLI::Range(1, 1000000))->capture_default_str();
+        cmd.add_flag("--quiet", quiet_, "print nothing on success");
         cmd.add_flag("--no-binning", no_binning_, "test every sphere for every packet (same answers, slower)");
     }
 
     int run() const override {
+        if (output_ == "-" && hits_ == "-") return fail("-o - and --hits -: only one output can be standard output");
         const auto loaded = load_and_build(scene_);
         if (!loaded) return fail(loaded.error());
         const scenefile::SceneDescription& desc = loaded->description;
-        ViewPlane view = desc.view;
-        if (hres_ > 0) view.hres = hres_;
-        if (vres_ > 0) view.vres = vres_;
-        if (pixel_size_ > 0) view.pixel_size = pixel_size_;
+        const ResolvedView rv = resolve_view(desc, view_);
+        if (const std::string err = check_pixel_count(rv); !err.empty()) return fail(err);
+        const ViewPlane& view = rv.view;
         const std::string png_path = output_.empty() ? desc.name + ".png" : output_;
-
-        // Create every output first: an unwritable directory fails before any work, and
-        // no file is replaced unless all of them were written completely.
-        auto png = scenefile::AtomicFile::create(png_path);
-        if (!png) return fail(png.error());
-        std::optional<scenefile::AtomicFile> hits;
-        if (!hits_.empty()) {
-            auto file = scenefile::AtomicFile::create(hits_);
-            if (!file) return fail(file.error());
-            hits.emplace(std::move(file).value());
-        }
 
         RenderOptions options;
         options.precision = to_precision(scene_.precision);
         options.tracer = to_tracer(tracer_);
         options.threads = threads_;
         options.binning = !no_binning_;
-        // The picture: straight to display bytes, unless per-pixel hits are wanted too.
-        Image8 image;
-        std::optional<Frame> frame;
-        if (hits) {
-            auto rendered = render(loaded->scene, view, options);
-            if (!rendered) return fail(desc.origin + ": render: " + rendered.error());
-            image = display(*rendered, view.gamma, to_tone(tone_));
-            frame.emplace(std::move(rendered).value());
-        } else if (const Status st = render_image(image, loaded->scene, view, options, to_tone(tone_)); st != Status::ok) {
-            return fail(desc.origin + ": render: " + to_string(st));
+        // Create every output first: an unwritable directory fails before any work, and
+        // no file is replaced unless all of them were written completely.
+        auto png = scenefile::Output::open(png_path);
+        if (!png) return fail(png.error());
+        std::optional<scenefile::Output> hits;
+        if (!hits_.empty()) {
+            auto file = scenefile::Output::open(hits_);
+            if (!file) return fail(file.error());
+            hits.emplace(std::move(file).value());
         }
-        const Timing timing = time_renders(loaded->scene, view, options, to_tone(tone_));
 
-        if (auto err = scenefile::write_png(png->stream(), image, png_path)) return fail(*err);
+        const ToneMap tone = to_tone(tone_);
+        Image8 image;
+        Frame frame;
+        double best = 1e300;
+        for (int i = 0; i < repeat_; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            // Straight to display bytes, unless per-pixel hits are wanted too.
+            const Status st = hits ? render_into(frame, loaded->scene, view, options)
+                                   : render_image(image, loaded->scene, view, options, tone);
+            if (st != Status::ok) {  // render() says why, before it allocates anything
+                const auto why = render(loaded->scene, view, options);
+                return fail(rv.source() + ": " + (why ? std::string(to_string(st)) : why.error()));
+            }
+            best = std::min(best, seconds_since(start));
+        }
+        if (hits) image = display(frame, view.gamma, tone);
+
+        if (auto err = scenefile::write_png(png->stream(), image, png->name())) return fail(*err);
         if (hits) {
-            const std::string text = scenefile::format_hits(frame->id, frame->t);
-            if (std::fwrite(text.data(), 1, text.size(), hits->stream()) != text.size())
-                return fail(hits_ + ": cannot write file");
+            const std::string text = scenefile::format_hits(frame.id, frame.t);
+            if (auto err = hits->write(text.data(), text.size())) return fail(*err);
             if (auto err = hits->commit()) return fail(*err);
         }
         if (auto err = png.value().commit()) return fail(*err);
+        if (quiet_) return 0;
 
+        // The summary goes to stderr when the PNG or the hits go to standard output.
+        std::FILE* report = png->is_stdout() || (hits && hits->is_stdout()) ? stderr : stdout;
         const double rays = double(view.hres) * double(view.vres);
-        std::printf("%s: %dx%d, %s, %.0f rays in %.3f ms (best of %d renders), %.1f Mrays/s -> %s\n",
-                    desc.name.c_str(), view.hres, view.vres, scene_.precision.c_str(), rays, timing.best * 1e3,
-                    timing.runs, rays / timing.best * 1e-6, png_path.c_str());
-        return 0;
+        const std::string runs = repeat_ == 1 ? "1 render" : "best of " + std::to_string(repeat_) + " renders";
+        std::fprintf(report, "%s: %dx%d, %s, %.0f rays in %.3f ms (%s), %.1f Mrays/s -> %s\n", desc.name.c_str(),
+                     view.hres, view.vres, scene_.precision.c_str(), rays, best * 1e3, runs.c_str(),
+                     rays / best * 1e-6, png->name().c_str());
+        return std::fflush(report) == 0 ? 0 : fail("cannot write to standard output");
     }
 
 private:
@@ -132,10 +128,10 @@ private:
     std::string tracer_ = "colour";
     std::string tone_ = "max-to-one";
     int threads_ = 0;
-    int hres_ = 0;
-    int vres_ = 0;
-    double pixel_size_ = 0;
+    ViewOverrides view_;
     std::string hits_;
+    int repeat_ = 1;
+    bool quiet_ = false;
     bool no_binning_ = false;
 };
 

@@ -25,6 +25,10 @@ add_library(lanecast_scenefile STATIC
   src/builtin_scenes.cpp
   src/random_scene.cpp
   src/rays_csv.cpp
+  src/ray_lines.cpp
+  src/line_reader.cpp
+  src/npy_header.cpp
+  src/output.cpp
   src/hits_csv.cpp
   src/png_writer.cpp
   ${lanecast_scene_data})

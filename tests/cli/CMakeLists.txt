@@ -7,6 +7,8 @@ lanecast_add_test(scenefile_test
   rays_csv_test.cpp
   atomic_file_test.cpp
   png_writer_test.cpp
+  npy_header_test.cpp
+  npy_bytes.cpp
   temp_dir.cpp
   png_read.cpp)
 target_link_libraries(scenefile_test PRIVATE lanecast::scenefile PNG::PNG)
@@ -18,10 +20,14 @@ if(TARGET lanecast)
     cli_render_test.cpp
     cli_cast_test.cpp
     cli_errors_test.cpp
+    cli_pipe_test.cpp
+    cli_npy_test.cpp
+    cli_memory_test.cpp
+    npy_bytes.cpp
     cli_run.cpp
     temp_dir.cpp
     png_read.cpp)
-  target_link_libraries(cli_test PRIVATE PNG::PNG)
+  target_link_libraries(cli_test PRIVATE PNG::PNG lanecast::scenefile)
   target_compile_definitions(cli_test PRIVATE LANECAST_EXE="$<TARGET_FILE:lanecast>")
   add_dependencies(cli_test lanecast)
 endif()

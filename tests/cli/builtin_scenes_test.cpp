@@ -17,6 +17,15 @@ const std::vector<std::string> kNames = {"chapter3-opener", "fig3-18-red-sphere"
 
 TEST(BuiltinScenes, Names) { EXPECT_EQ(builtin_scene_names(), kNames); }
 
+/// Messages about a built-in scene name it, not a file the user does not have.
+TEST(BuiltinScenes, OriginNamesTheBuiltin) {
+    for (const auto& name : kNames) {
+        const auto d = load_builtin(name);
+        ASSERT_TRUE(d) << d.error();
+        EXPECT_EQ(d->origin, "built-in scene " + name);
+    }
+}
+
 TEST(BuiltinScenes, SizesAndResolutions) {
     const std::vector<std::size_t> objects = {35, 1, 3, 3, 1000, 100000};
     const std::vector<int> resolution = {400, 200, 200, 300, 400, 400};

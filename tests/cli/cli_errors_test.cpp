@@ -87,7 +87,11 @@ TEST_F(CliErrorTest, BadCsvNumberNamesLineAndField) {
 TEST_F(CliErrorTest, WrongCsvFieldCount) {
     dir.write("rays.csv", "\n0,0,100,0,0\n");
     expect_failure(run("cast --scene fig3-18-red-sphere --rays rays.csv -o hits.csv"),
-                   "rays.csv: line 2: expected 6 comma-separated numbers, got 5\n", {"rays.csv"});
+                   "rays.csv: line 2: expected 6 or 8 comma-separated numbers, got 5\n", {"rays.csv"});
+    // The first ray line fixes the columns for the whole file.
+    dir.write("rays.csv", "# x\n0,0,100,0,0,-1\n\n0,0,100,0,0,-1,0,1\n");
+    expect_failure(run("cast --scene fig3-18-red-sphere --rays rays.csv -o hits.csv"),
+                   "rays.csv: line 4: expected 6 comma-separated numbers, got 8 (as the first ray line)\n", {"rays.csv"});
 }
 
 TEST_F(CliErrorTest, MissingRaysFile) {
@@ -131,6 +135,42 @@ TEST_F(CliErrorTest, UnwritableOutputDirectory) {
     // An existing directory as the output: the rename fails, nothing is left behind.
     std::filesystem::create_directories(dir.path() / "sub" / "inner");
     expect_failure(run("render --scene fig3-18-red-sphere -o sub"), "sub: cannot write file: ", {"rays.csv", "sub"});
+}
+
+TEST_F(CliErrorTest, TooManyPixelsNamesTheOptionsOrTheFile) {
+    expect_failure(run("render --hres 100000 --vres 100000 -o out.png"),
+                   "--hres/--vres: 100000x100000 = 1e+10 pixels, more than the 2^28 a render allows\n", {});
+    expect_failure(run("render --hres 20000 -o out.png --scene big.json"), "big.json: cannot open", {});
+    dir.write("big.json", R"({"view_plane": {"hres": 20000, "vres": 20000}, "objects": []})");
+    expect_failure(run("render --scene big.json -o out.png"),
+                   "big.json: view_plane: 20000x20000 = 4e+08 pixels, more than the 2^28 a render allows\n", {"big.json"});
+    expect_failure(run("render --scene big.json --vres 14000 -o out.png"),
+                   "--vres: 20000x14000 = 2.8e+08 pixels, more than the 2^28 a render allows\n", {"big.json"});
+}
+
+TEST_F(CliErrorTest, KernelViewErrorsNameTheBuiltinAndTheOption) {
+    expect_failure(run("render --pixel-size 1e38 -o out.png"),
+                   "--pixel-size (with built-in scene chapter3-opener): view_plane: pixel origins beyond float's range", {});
+    dir.write("far.json", R"({"view_plane": {"zw": 1e39}, "objects": []})");
+    expect_failure(run("render --scene far.json -o out.png"), "far.json: view_plane: pixel origins beyond float's range",
+                   {"far.json"});
+}
+
+TEST_F(CliErrorTest, OnlyOneStandardStream) {
+    expect_failure(run("cast --scene - --rays - -o hits.csv"),
+                   "--scene - and --rays -: only one input can be standard input\n", {});
+    expect_failure(run("render --scene fig3-18-red-sphere -o - --hits -"),
+                   "-o - and --hits -: only one output can be standard output\n", {});
+}
+
+TEST_F(CliErrorTest, BadCastOptionValues) {
+    dir.write("rays.csv", "0,0,100,0,0,-1\n");
+    const std::string cast = "cast --scene fig3-18-red-sphere --rays rays.csv -o hits.csv ";
+    expect_failure(run(cast + "--format tsv"), "--format: tsv not in {csv,npy}", {"rays.csv"});
+    expect_failure(run(cast + "--query any"), "--query: any not in {nearest,occluded}", {"rays.csv"});
+    expect_failure(run(cast + "--threads -2"), "--threads: ", {"rays.csv"});
+    expect_failure(run(cast + "--format npy"), "rays.csv: not a .npy file (no \\x93NUMPY magic)\n", {"rays.csv"});
+    expect_failure(run("render --repeat 0 -o out.png"), "--repeat: Value 0 not in range", {"rays.csv"});
 }
 
 TEST_F(CliErrorTest, HelpIsNotAnError) {

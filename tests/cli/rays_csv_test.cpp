@@ -6,7 +6,9 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <limits>
 #include <vector>
 
@@ -62,6 +64,32 @@ INSTANTIATE_TEST_SUITE_P(Messages, RaysCsvError, ::testing::Values(
     BadCsv{"+-1,0,0,0,0,1\n", "r.csv: line 1: field 1: not a number: \"+-1\""},
     BadCsv{"0,0,0,1e400,0,1\n", "r.csv: line 1: field 4: out of range: \"1e400\""}));
 
+TEST(RayLines, EightColumnsAndFirstRayColumns) {
+    const std::string text = "# c\n\n 1,2,3,4,5,6,0.5,inf\n7,8,9,10,11,12,-1,2e3\n";
+    EXPECT_EQ(first_ray_columns(text), 8u);
+    EXPECT_EQ(first_ray_columns("# only\n\n"), 0u);
+    EXPECT_EQ(first_ray_columns("1,2,3"), 3u);
+    std::vector<double> rows;
+    ASSERT_FALSE(parse_ray_lines(text, 8, rows));
+    ASSERT_EQ(rows.size(), 16u);
+    EXPECT_EQ(rows[6], 0.5);
+    EXPECT_EQ(rows[7], std::numeric_limits<double>::infinity());
+    EXPECT_EQ(rows[14], -1.0);
+    EXPECT_EQ(rows[15], 2000.0);
+}
+
+TEST(RayLines, ErrorsCountLinesFromTheTextStartAndKeepEarlierRows) {
+    std::vector<double> rows;
+    const auto err = parse_ray_lines("1,2,3,4,5,6,7,8\n# x\n1,2,3,4,5,6\n", 8, rows);
+    ASSERT_TRUE(err);
+    EXPECT_EQ(err->line, 3u);
+    EXPECT_EQ(err->message, "expected 8 comma-separated numbers, got 6");
+    EXPECT_EQ(rows.size(), 8u);
+    const auto bad = parse_ray_lines("1,2,3,4,5,6,7,x8\n", 8, rows);
+    ASSERT_TRUE(bad);
+    EXPECT_EQ(bad->message, "field 8: not a number: \"x8\"");
+}
+
 TEST(RaysCsv, MissingFileIsNamed) {
     const auto rays = load_rays_csv("/nonexistent-dir/rays.csv");
     ASSERT_FALSE(rays);
@@ -85,14 +113,15 @@ TEST(HitsCsv, ExactFormat) {
     const std::vector<Hit<float>> f = {{15.0f, 0}, {0.1f, 2}, {}};
     EXPECT_EQ(format_hits(std::span<const Hit<float>>(f)), "0,15\n2,0.10000000149011612\n-1,inf\n");
     const std::vector<Hit<double>> d = {{0.1, 7}, {1e-300, 2147483647}};
-    EXPECT_EQ(format_hits(std::span<const Hit<double>>(d)), "7,0.10000000000000001\n2147483647,1e-300\n");
+    EXPECT_EQ(format_hits(std::span<const Hit<double>>(d)), "7,0.1\n2147483647,1e-300\n");
     const std::vector<std::int32_t> ids = {-1, 3};
     const std::vector<double> t = {std::numeric_limits<double>::infinity(), 2.5};
     EXPECT_EQ(format_hits(ids, t), "-1,inf\n3,2.5\n");
 }
 
-/// %.17g is exact: parsing the printed t gives back the same double.
-TEST(HitsCsv, SeventeenDigitsRoundTrip) {
+/// The shortest round-trip form is exact: parsing the printed t gives back the same double,
+/// the value %.17g printed before.
+TEST(HitsCsv, ShortestFormRoundTripsLikeSeventeenDigits) {
     const std::uint64_t seed = 20240611;
     SplitMix64 rng(seed);
     for (int i = 0; i < 10000; ++i) {
@@ -101,6 +130,15 @@ TEST(HitsCsv, SeventeenDigitsRoundTrip) {
         append_hit_line(line, 1, t);
         const double back = std::strtod(line.c_str() + 2, nullptr);
         ASSERT_EQ(back, t) << "seed " << seed << " draw " << i << " line " << line;
+        char g17[40];
+        std::snprintf(g17, sizeof g17, "%.17g", t);
+        ASSERT_EQ(std::strtod(g17, nullptr), back) << "seed " << seed << " draw " << i;
+        ASSERT_LE(line.size(), 2 + std::string(g17).size() + 1) << line;
+        const float f = static_cast<float>(t);
+        std::string fline;
+        append_hit_line(fline, 1, static_cast<double>(f));
+        ASSERT_EQ(std::strtof(fline.c_str() + 2, nullptr), f) << "seed " << seed << " draw " << i << " " << fline;
+        ASSERT_EQ(std::strtod(fline.c_str() + 2, nullptr), static_cast<double>(f)) << fline;
     }
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <filesystem>
 #include <system_error>
+#include <utility>
 
 namespace lanecast::scenefile {
 namespace {
@@ -19,7 +20,13 @@ constexpr std::array<RandomScene, 2> kRandomScenes{{{"random-1000", 1000}, {"ran
 
 bool is_file_name(const std::string& s) {
     std::error_code ec;
-    return s.ends_with(".json") || std::filesystem::is_regular_file(s, ec);
+    return s == "-" || s.ends_with(".json") || std::filesystem::is_regular_file(s, ec);
+}
+
+/// Error messages about a built-in scene name it as such, not by a file the user does not have.
+Expected<SceneDescription> as_builtin(Expected<SceneDescription> d) {
+    if (d) d.value().origin = "built-in scene " + d->name;
+    return d;
 }
 
 }  // namespace
@@ -37,10 +44,10 @@ std::vector<std::string> builtin_scene_names() {
 Expected<SceneDescription> load_builtin(std::string_view name) {
     for (const auto& e : detail::embedded_scenes()) {
         auto d = parse_scene(e.json, e.file_name);
-        if (!d || d->name == name) return d;
+        if (!d || d->name == name) return as_builtin(std::move(d));
     }
     for (const auto& r : kRandomScenes)
-        if (name == r.name) return make_random_scene(r.count, r.count);
+        if (name == r.name) return as_builtin(make_random_scene(r.count, r.count));
     std::string list;
     for (const auto& n : builtin_scene_names()) list += (list.empty() ? "" : ", ") + n;
     return Expected<SceneDescription>::failure("unknown scene \"" + std::string(name) +

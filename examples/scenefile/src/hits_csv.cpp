@@ -1,6 +1,7 @@
 #include <scenefile/rays_csv.hpp>
 
-#include <cstdio>
+#include <charconv>
+#include <cstring>
 
 namespace lanecast::scenefile {
 namespace {
@@ -15,14 +16,22 @@ std::string format_hit_span(std::span<const Hit<T>> hits) {
 
 }  // namespace
 
-void append_hit_line(std::string& out, std::int32_t id, double t) {
+char* append_hit(char* out, std::int32_t id, double t) noexcept {
     if (id < 0) {
-        out += "-1,inf\n";
-        return;
+        std::memcpy(out, "-1,inf\n", 7);
+        return out + 7;
     }
-    char line[48];
-    const int n = std::snprintf(line, sizeof line, "%d,%.17g\n", static_cast<int>(id), t);
-    out.append(line, static_cast<std::size_t>(n));
+    // Without a format argument, to_chars gives the shortest round-trip form ([charconv.to.chars]).
+    out = std::to_chars(out, out + 11, id).ptr;
+    *out++ = ',';
+    out = std::to_chars(out, out + 26, t).ptr;
+    *out++ = '\n';
+    return out;
+}
+
+void append_hit_line(std::string& out, std::int32_t id, double t) {
+    char line[kMaxHitLine];
+    out.append(line, static_cast<std::size_t>(append_hit(line, id, t) - line));
 }
 
 std::string format_hits(std::span<const Hit<float>> hits) { return format_hit_span(hits); }

@@ -81,7 +81,7 @@ SceneDescription describe(const Json& root, const std::string& origin) {
     top.only_keys({"name", "source", "view_plane", "background", "epsilon", "objects"});
     SceneDescription d;
     d.origin = origin;
-    d.name = top.text("name", std::filesystem::path(origin).stem().string());
+    d.name = top.text("name", origin == "<stdin>" ? "stdin" : std::filesystem::path(origin).stem().string());
     d.source = top.text("source", "");
     if (top.has("view_plane")) d.view = read_view_plane(ObjectReader(top.require("view_plane"), "view_plane"));
     if (top.has("background")) d.builder.background(non_negative_color(top, "background"));
@@ -114,7 +114,7 @@ Expected<SceneDescription> parse_scene(std::string_view json_text, const std::st
 Expected<SceneDescription> load_scene_file(const std::string& path) {
     const auto text = read_text_file(path);
     if (!text) return Expected<SceneDescription>::failure(text.error());
-    return parse_scene(*text, path);
+    return parse_scene(*text, input_name(path));
 }
 
 Expected<Scene> build_scene(const SceneDescription& desc, Precisions precisions, Quadratic quadratic,

@@ -17,7 +17,8 @@ namespace lanecast::scenefile {
 /// The built-in scene called `name`; an unknown name is an error that lists the names.
 [[nodiscard]] Expected<SceneDescription> load_builtin(std::string_view name);
 
-/// A file if `name_or_path` ends in ".json" or names an existing file, else a built-in scene.
+/// Standard input for "-"; a file if `name_or_path` ends in ".json" or names an existing
+/// file; else a built-in scene (whose origin is "built-in scene NAME").
 [[nodiscard]] Expected<SceneDescription> load_scene(const std::string& name_or_path);
 
 }  // namespace lanecast::scenefile

@@ -15,7 +15,7 @@ namespace lanecast::scenefile {
 struct SceneDescription {
     std::string name;              ///< the "name" field, else the file name without ".json"
     std::string source;            ///< the "source" field, else empty
-    std::string origin;            ///< what error messages name: the path, or the built-in's file name
+    std::string origin;            ///< what error messages name: the path, "<stdin>", or "built-in scene NAME"
     ViewPlane view;                ///< "view_plane" (defaults 200×200, s = 1, gamma 1, zw 100)
     SceneBuilder builder;          ///< objects in file order (id = index), epsilon, background
     std::size_t object_count = 0;  ///< number of objects added to `builder`
@@ -34,7 +34,8 @@ struct SceneDescription {
 [[nodiscard]] Expected<SceneDescription> parse_scene(std::string_view json_text,
                                                      const std::string& origin);
 
-/// Reads the file at `path` and parses it with origin = path. Never throws.
+/// Reads the file at `path` ("-" = standard input, origin "<stdin>", default name "stdin")
+/// and parses it with origin = path. Never throws.
 [[nodiscard]] Expected<SceneDescription> load_scene_file(const std::string& path);
 
 /// Builds `desc.builder` with the given settings. Validation errors of SceneBuilder::build are

@@ -1,0 +1,158 @@
+// `cast --format npy`: the same answers as CSV, bit for bit; bad headers and data refused.
+#include "cli_run.hpp"
+#include "npy_bytes.hpp"
+
+#include <scenefile/random_scene.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using lanecast::testing::CliTest;
+using lanecast::testing::npy_file;
+using lanecast::testing::npy_floats;
+using lanecast::testing::npy_split;
+using lanecast::testing::read_file;
+
+/// `count` seeded rays through the opener's window, values exact in float (so the CSV text,
+/// the float32 and the float64 arrays hold the same numbers). Returns the flat values.
+std::vector<double> random_rays(std::size_t count, std::size_t columns, std::uint64_t seed) {
+    lanecast::scenefile::SplitMix64 rng(seed);
+    std::vector<double> v;
+    for (std::size_t i = 0; i < count; ++i) {
+        const double row[8] = {rng.uniform(-100, 100), rng.uniform(-100, 100), 100, rng.uniform(-0.1, 0.1),
+                               rng.uniform(-0.1, 0.1), -1, rng.uniform(0, 150), rng.uniform(100, 300)};
+        for (std::size_t k = 0; k < columns; ++k) v.push_back(static_cast<double>(static_cast<float>(row[k])));
+    }
+    return v;
+}
+
+std::string csv_text(const std::vector<double>& v, std::size_t columns) {
+    std::string text;
+    char number[40];
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        std::snprintf(number, sizeof number, "%.17g", v[i]);  // exact as double, hence as float
+        text += number;
+        text += (i + 1) % columns == 0 ? '\n' : ',';
+    }
+    return text;
+}
+
+std::string rays_dict(const char* descr, std::size_t rows, std::size_t columns) {
+    return "{'descr': '" + std::string(descr) + "', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
+           ", " + std::to_string(columns) + "), }";
+}
+
+/// The records of a hits .npy as "id,t" lines, t printed exactly (%.17g of the widened value).
+std::string records_as_lines(const std::string& data, std::size_t t_size) {
+    std::string out;
+    char line[64];
+    for (std::size_t at = 0; at + 4 + t_size <= data.size(); at += 4 + t_size) {
+        std::int32_t id = 0;
+        std::memcpy(&id, data.data() + at, 4);
+        double t = 0;
+        if (t_size == 4) {
+            float f = 0;
+            std::memcpy(&f, data.data() + at + 4, 4);
+            t = f;
+        } else {
+            std::memcpy(&t, data.data() + at + 4, 8);
+        }
+        std::snprintf(line, sizeof line, "%d,%.17g\n", id, t);
+        out += line;
+    }
+    return out;
+}
+
+/// The CSV answers re-printed as "%d,%.17g" so both sides use one format.
+std::string normalized(const std::string& csv) {
+    std::string out;
+    char line[64];
+    std::istringstream in(csv);
+    for (std::string l; std::getline(in, l);) {
+        const auto comma = l.find(',');
+        std::snprintf(line, sizeof line, "%d,%.17g\n", std::atoi(l.c_str()), std::strtod(l.c_str() + comma + 1, nullptr));
+        out += line;
+    }
+    return out;
+}
+
+TEST_F(CliTest, NpyAnswersEqualCsvAnswersExactly) {
+    const std::uint64_t seed = 20261215;
+    const std::size_t count = 70000;  // more than one 64 Ki-ray chunk
+    const std::vector<double> rays = random_rays(count, 6, seed);
+    dir.write("rays.csv", csv_text(rays, 6));
+    for (bool single : {true, false}) {
+        SCOPED_TRACE(std::string(single ? "float32" : "float64") + " seed " + std::to_string(seed));
+        const char* precision = single ? "float" : "double";
+        dir.write("rays.npy", npy_file(rays_dict(single ? "<f4" : "<f8", count, 6), npy_floats(rays, single)));
+        const auto csv = run(std::string("cast --scene chapter3-opener --rays rays.csv -o hits.csv --precision ") + precision);
+        ASSERT_EQ(csv.status, 0) << csv.err;
+        const auto npy = run("cast --scene chapter3-opener --rays rays.npy -o hits.npy");
+        ASSERT_EQ(npy.status, 0) << npy.err;
+        const auto parts = npy_split(read_file(dir.file("hits.npy")));
+        ASSERT_TRUE(parts.ok);
+        const std::string descr = single ? "[('id', '<i4'), ('t', '<f4')]" : "[('id', '<i4'), ('t', '<f8')]";
+        EXPECT_EQ(parts.dict.rfind("{'descr': " + descr + ", 'fortran_order': False, 'shape': (70000,), }", 0), 0u)
+            << parts.dict;
+        ASSERT_EQ(parts.data.size(), count * (single ? 8u : 12u));
+        const std::string expected = normalized(read_file(dir.file("hits.csv")));
+        EXPECT_TRUE(records_as_lines(parts.data, single ? 4 : 8) == expected);
+        EXPECT_NE(expected.find("-1,inf"), std::string::npos);  // both hits and misses occur
+        EXPECT_NE(expected.find("\n9,"), std::string::npos);
+        // Standard input and output give the same bytes.
+        const auto piped = run("cast --scene chapter3-opener --rays - --format npy < rays.npy");
+        ASSERT_EQ(piped.status, 0) << piped.err;
+        EXPECT_TRUE(piped.out == read_file(dir.file("hits.npy")));
+    }
+}
+
+TEST_F(CliTest, NpyWithNoRaysIsAnEmptyArray) {
+    dir.write("rays.npy", npy_file(rays_dict("<f8", 0, 8), ""));
+    const auto r = run("cast --scene fig3-18-red-sphere --rays rays.npy -o hits.npy");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto parts = npy_split(read_file(dir.file("hits.npy")));
+    ASSERT_TRUE(parts.ok);
+    EXPECT_NE(parts.dict.find("'shape': (0,)"), std::string::npos);
+    EXPECT_EQ(parts.data, "");
+}
+
+class CliNpyErrorTest : public CliTest {
+protected:
+    /// Status 2, one line starting "lanecast: MESSAGE", no output file, the old one intact.
+    void expect_refused(const std::string& file, const std::string& args, const std::string& message) {
+        dir.write("rays.npy", file);
+        dir.write("hits.npy", "old");
+        const auto r = run("cast --scene fig3-18-red-sphere --rays rays.npy -o hits.npy " + args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.err.rfind("lanecast: " + message, 0), 0u) << r.err;
+        EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+        EXPECT_EQ(read_file(dir.file("hits.npy")), "old");
+        EXPECT_EQ(dir.entries(), (std::vector<std::string>{"hits.npy", "rays.npy"}));
+    }
+};
+
+TEST_F(CliNpyErrorTest, BadHeadersAndData) {
+    const std::string six = npy_floats({0, 0, 100, 0, 0, -1}, false);
+    expect_refused(npy_file(rays_dict("<f8", 1, 7), six), "",
+                   "rays.npy: npy header: shape (1, 7): expected (R, 6) or (R, 8)\n");
+    expect_refused(npy_file(rays_dict(">f8", 1, 6), six), "", "rays.npy: npy header: descr '>f8': expected '<f4' or '<f8'");
+    expect_refused(npy_file("{'descr': '<f8', 'fortran_order': True, 'shape': (1, 6), }", six), "",
+                   "rays.npy: npy header: fortran_order True: expected C order (False)\n");
+    expect_refused(npy_file(rays_dict("<f8", 3, 6), six + six), "",
+                   "rays.npy: truncated: the npy header declares 3 rays, the data holds 2\n");
+    expect_refused(npy_file(rays_dict("<f8", 1, 6), six + "x"), "",
+                   "rays.npy: more data after the 1 rays the npy header declares\n");
+    expect_refused("\x93NUMPY", "", "rays.npy: not a .npy file (no \\x93NUMPY magic)\n");
+    expect_refused(npy_file(rays_dict("<f4", 1, 6), npy_floats({0, 0, 100, 0, 0, -1}, true)), "--precision double",
+                   "--precision double: rays.npy holds float rays (an npy cast answers in the rays' own precision)\n");
+}
+
+}  // namespace
