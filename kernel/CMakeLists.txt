@@ -19,6 +19,8 @@ add_library(lanecast_kernel
   src/isa.cpp
   src/scene_builder.cpp
   src/scene.cpp
+  src/bvh_build.cpp
+  src/bvh_scene.cpp
   src/bins.cpp
   src/ortho_render.cpp
   src/camera.cpp

@@ -16,7 +16,8 @@ struct RayLanes {
     B a, inv_a;  ///< d·d and its reciprocal
     B sqrt_a;    ///< |d|: √(aΔ) is taken as √a·√Δ, which cannot overflow while t is finite
     M valid;     ///< active, finite, d non-zero (and d·d normal after rescaling)
-    B eps;       ///< the scene's epsilon, per lane in the lane's rescaled units
+    B eps;       ///< tmin: the scene's epsilon or the ray's interval, in the lane's rescaled units
+    B tmax;      ///< the interval's upper end (+inf by default), in the same units
     B t_scale;   ///< multiply a rescaled lane's t by this (1 for the others)
     bool scaled; ///< some lane was rescaled
 };

@@ -13,9 +13,11 @@ namespace {
 template <class T, class PA, class WA, unsigned... F>
 KernelsFor<T> make_kernels(std::integer_sequence<unsigned, F...>) noexcept {
     KernelsFor<T> k{};
-    ((k.packet[F] = &packet_kernel<T, PA, F>), ...);
-    ((k.coherent[F] = &coherent_kernel<T, PA, F>), ...);
+    ((k.packet[F] = &packet_kernel<T, PA, F, RayPacket<T>>), ...);
+    ((k.coherent[F] = &packet_kernel<T, PA, F, CoherentPacket<T>>), ...);
     ((k.stream[F] = &stream_kernel<T, WA, F>), ...);
+    ((k.occluded[F] = &occluded_kernel<T, PA, F>), ...);
+    ((k.occluded_stream[F] = &occluded_stream_kernel<T, WA, F>), ...);
     k.ortho_tile[0][0] = &ortho_tile_kernel<T, WA, false, false>;
     k.ortho_tile[0][1] = &ortho_tile_kernel<T, WA, false, true>;
     k.ortho_tile[1][0] = &ortho_tile_kernel<T, WA, true, false>;

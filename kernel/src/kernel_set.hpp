@@ -16,12 +16,18 @@ enum Feature : unsigned {
 };
 inline constexpr unsigned kVariantCount = 8;
 
+// Interval pointers may be null: (epsilon, +inf) for every lane.
 template <class T>
-using PacketFn = void (*)(const SceneView<T>&, const RayPacket<T>&, HitPacket<T>&, LaneMask);
+using PacketFn = void (*)(const SceneView<T>&, const RayPacket<T>&, const IntervalPacket<T>*, HitPacket<T>&, LaneMask);
 template <class T>
-using CoherentFn = void (*)(const SceneView<T>&, const CoherentPacket<T>&, HitPacket<T>&, LaneMask);
+using CoherentFn = void (*)(const SceneView<T>&, const CoherentPacket<T>&, const IntervalPacket<T>*, HitPacket<T>&,
+                            LaneMask);
 template <class T>
-using StreamFn = void (*)(const SceneView<T>&, const Ray<T>*, Hit<T>*, std::size_t);
+using StreamFn = void (*)(const SceneView<T>&, const RayStream<T>&, const HitStream<T>&);
+template <class T>
+using OccludedFn = LaneMask (*)(const SceneView<T>&, const RayPacket<T>&, const IntervalPacket<T>*, LaneMask);
+template <class T>
+using OccludedStreamFn = void (*)(const SceneView<T>&, const RayStream<T>&, std::uint8_t*);
 template <class T>
 using TileFn = void (*)(const OrthoTile<T>&);
 
@@ -30,6 +36,8 @@ struct KernelsFor {
     PacketFn<T> packet[kVariantCount];
     CoherentFn<T> coherent[kVariantCount];
     StreamFn<T> stream[kVariantCount];
+    OccludedFn<T> occluded[kVariantCount];
+    OccludedStreamFn<T> occluded_stream[kVariantCount];
     /// Orthographic rays d = (0, 0, −1), stable formulation, spheres in the tile's order.
     TileFn<T> ortho_tile[2][2];  ///< [has planes][binned]
     int lanes;                ///< rays per vector in the tile kernel

@@ -132,7 +132,7 @@ void render_rows_coherent(const Scene::Impl& m, const ViewPlane& vp, int threads
                 p.oy[l] = s * T(double(r) - 0.5 * vp.vres + 0.5);
                 p.oz[l] = T(vp.zw);
             }
-            k.coherent[m.variant](m.soa<T>().view, p, h, lanes_first(n));
+            k.coherent[m.variant](m.soa<T>().view, p, nullptr, h, lanes_first(n));
             for (int l = 0; l < n; ++l) {
                 const std::size_t px = std::size_t(r) * std::size_t(vp.hres) + std::size_t(c0 + l);
                 if (out.t != nullptr) out.t[px] = double(h.t[l]);

@@ -2,7 +2,10 @@
 // Entry kernels behind Scene::intersect: general packets, coherent packets and streams.
 // A packet of 8 is split into 8/W vectors (W = 2..8); a stream is packed W rays at a time,
 // so on AVX-512 float streams fill the whole 16-lane register (two packets per instruction).
-#include "traverse.hpp"
+#include "bvh_traverse.hpp"
+
+#include <limits>
+#include <type_traits>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -48,81 +51,207 @@ template <class T, class Arch>
 inline void store_hits(typename Simd<T, Arch>::B t, typename Simd<T, Arch>::B id, T* t_out,
                        std::int32_t* id_out, int count) noexcept {
     constexpr int W = Simd<T, Arch>::W;
-    alignas(64) T ts[W], ids[W];
+    alignas(64) T ts[W];
+    alignas(64) std::int32_t ids[W];
     t.store_aligned(ts);
-    id.store_aligned(ids);
+    store_ids<T, Arch>(id, ids);
     if constexpr (kPaired<T, Arch>) {
         for (int l = 0; l < count; ++l) {
             const int e = 2 * l, o = 2 * l + 1;
             const bool odd = ts[o] < ts[e] || (ts[o] == ts[e] && ids[o] < ids[e]);
-            t_out[l] = odd ? ts[o] : ts[e], id_out[l] = std::int32_t(odd ? ids[o] : ids[e]);
+            t_out[l] = odd ? ts[o] : ts[e], id_out[l] = odd ? ids[o] : ids[e];
         }
     } else {
-        for (int l = 0; l < count; ++l) t_out[l] = ts[l], id_out[l] = std::int32_t(ids[l]);
+        for (int l = 0; l < count; ++l) t_out[l] = ts[l], id_out[l] = ids[l];
     }
 }
 
-template <class T, class Arch, unsigned F>
-void packet_kernel(const SceneView<T>& s, const RayPacket<T>& p, HitPacket<T>& h, LaneMask mask) noexcept {
-    using S = Simd<T, Arch>;
-    using B = typename S::B;
-    constexpr int step = kStep<T, Arch>;
-    for (int o = 0; o < kPacketSize; o += step) {
-        const auto r = make_lanes<T, Arch>(load_lanes<T, Arch>(p.ox, o), load_lanes<T, Arch>(p.oy, o),
-                                           load_lanes<T, Arch>(p.oz, o), load_lanes<T, Arch>(p.dx, o),
-                                           load_lanes<T, Arch>(p.dy, o), load_lanes<T, Arch>(p.dz, o),
-                                           mask_lanes<T, Arch>(mask, o), s.epsilon);
-        B best_t = S::inf(), best_id(T(-1));
-        traverse<T, Arch, F, kPaired<T, Arch>>(s, r, best_t, best_id);
-        store_hits<T, Arch>(unscaled(r, best_t), best_id, h.t + o, h.id + o, step);
+/// Lanes' intervals from lane `o`: the packet's when given, else (epsilon, +inf).
+template <class T, class Arch>
+inline void interval_lanes(const IntervalPacket<T>* iv, int o, T epsilon, typename Simd<T, Arch>::B& tmin,
+                           typename Simd<T, Arch>::B& tmax) noexcept {
+    if (iv != nullptr) {
+        tmin = load_lanes<T, Arch>(iv->tmin, o), tmax = load_lanes<T, Arch>(iv->tmax, o);
+    } else {
+        tmin = typename Simd<T, Arch>::B(epsilon), tmax = Simd<T, Arch>::inf();
     }
 }
 
-/// Shared direction: d and d·d are broadcast once. The orthographic direction (0, 0, −1)
-/// with the stable formulation takes the hoisted orthographic solve (ortho_solve.hpp).
-template <class T, class Arch, unsigned F>
-void coherent_kernel(const SceneView<T>& s, const CoherentPacket<T>& p, HitPacket<T>& h,
-                     LaneMask mask) noexcept {
-    using S = Simd<T, Arch>;
-    using B = typename S::B;
+/// The rays of packet `p` (general or coherent) from lane `o`, with their intervals.
+template <class T, class Arch, class Packet>
+inline RayLanes<T, Arch> packet_lanes(const Packet& p, const IntervalPacket<T>* iv, LaneMask mask, int o,
+                                      T epsilon) noexcept {
+    using B = typename Simd<T, Arch>::B;
+    B tmin, tmax, dx, dy, dz;
+    interval_lanes<T, Arch>(iv, o, epsilon, tmin, tmax);
+    if constexpr (std::is_same_v<Packet, RayPacket<T>>)
+        dx = load_lanes<T, Arch>(p.dx, o), dy = load_lanes<T, Arch>(p.dy, o), dz = load_lanes<T, Arch>(p.dz, o);
+    else
+        dx = B(p.dx), dy = B(p.dy), dz = B(p.dz);
+    return make_lanes<T, Arch>(load_lanes<T, Arch>(p.ox, o), load_lanes<T, Arch>(p.oy, o),
+                               load_lanes<T, Arch>(p.oz, o), dx, dy, dz, mask_lanes<T, Arch>(mask, o), tmin, tmax);
+}
+
+/// Ray `l` of a packet (general or coherent) with its interval, for the single-ray BVH path.
+template <class T, class Packet>
+inline void packet_ray(const Packet& p, const IntervalPacket<T>* iv, int l, T epsilon, T o[3], T d[3], T& lo,
+                       T& hi) noexcept {
+    o[0] = p.ox[l], o[1] = p.oy[l], o[2] = p.oz[l];
+    if constexpr (std::is_same_v<Packet, RayPacket<T>>) d[0] = p.dx[l], d[1] = p.dy[l], d[2] = p.dz[l];
+    else d[0] = p.dx, d[1] = p.dy, d[2] = p.dz;
+    lo = iv != nullptr ? iv->tmin[l] : epsilon;
+    hi = iv != nullptr ? iv->tmax[l] : std::numeric_limits<T>::infinity();
+}
+
+/// Ray `i` of a stream with its interval.
+template <class T>
+inline void stream_ray(const RayStream<T>& rs, std::size_t i, T epsilon, T o[3], T d[3], T& lo, T& hi) noexcept {
+    const T* po = rs.origin + i * rs.stride;
+    const T* pd = rs.direction + i * rs.stride;
+    o[0] = po[0], o[1] = po[1], o[2] = po[2], d[0] = pd[0], d[1] = pd[1], d[2] = pd[2];
+    lo = rs.tmin != nullptr ? rs.tmin[i * rs.interval_stride] : epsilon;
+    hi = rs.tmax != nullptr ? rs.tmax[i * rs.interval_stride] : std::numeric_limits<T>::infinity();
+}
+
+/// Orthographic coherent rays, d = (0, 0, −1), take the divide-free solve (stable only).
+template <class T, unsigned F, class Packet>
+inline bool is_ortho(const Packet& p) noexcept {
+    if constexpr (std::is_same_v<Packet, RayPacket<T>>) return false;
+    else return p.dx == T(0) && p.dy == T(0) && p.dz == T(-1) && (F & kTextbook) == 0;
+}
+
+/// Nearest hits of a packet (general or coherent) with optional intervals.
+template <class T, class Arch, unsigned F, class Packet>
+void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<T>* iv, HitPacket<T>& h,
+                   LaneMask mask) noexcept {
     constexpr int step = kStep<T, Arch>;
-    const bool ortho = p.dx == T(0) && p.dy == T(0) && p.dz == T(-1) && (F & kTextbook) == 0;
+    const bool ortho = is_ortho<T, F>(p);
+    if (s.bvh != nullptr) {
+        for (int l = 0; l < kPacketSize; ++l) {
+            h.t[l] = std::numeric_limits<T>::infinity(), h.id[l] = -1;
+            if (((mask >> l) & 1u) == 0) continue;
+            T o[3], d[3], lo, hi;
+            packet_ray(p, iv, l, s.epsilon, o, d, lo, hi);
+            if (ortho)
+                bvh_query<T, Arch, F, true, false>(s, o, d, lo, hi, h.t[l], h.id[l]);
+            else
+                bvh_query<T, Arch, F, false, false>(s, o, d, lo, hi, h.t[l], h.id[l]);
+        }
+        return;
+    }
     for (int o = 0; o < kPacketSize; o += step) {
-        const auto r = make_lanes<T, Arch>(load_lanes<T, Arch>(p.ox, o), load_lanes<T, Arch>(p.oy, o),
-                                           load_lanes<T, Arch>(p.oz, o), B(p.dx), B(p.dy), B(p.dz),
-                                           mask_lanes<T, Arch>(mask, o), s.epsilon);
-        B best_t = S::inf(), best_id(T(-1));
+        const auto r = packet_lanes<T, Arch>(p, iv, mask, o, s.epsilon);
+        auto g = Gather<T, Arch, false>::start(r.tmax);
         if (ortho)
-            traverse<T, Arch, F, kPaired<T, Arch>, true>(s, r, best_t, best_id);
+            traverse<T, Arch, F, kPaired<T, Arch>, true>(s, r, g);
         else
-            traverse<T, Arch, F, kPaired<T, Arch>>(s, r, best_t, best_id);
-        store_hits<T, Arch>(unscaled(r, best_t), best_id, h.t + o, h.id + o, step);
+            traverse<T, Arch, F, kPaired<T, Arch>>(s, r, g);
+        store_hits<T, Arch>(unscaled(r, g.t), g.id, h.t + o, h.id + o, step);
     }
 }
 
+/// Occlusion of a packet: bit l set iff lane l hits something within its interval.
 template <class T, class Arch, unsigned F>
-void stream_kernel(const SceneView<T>& s, const Ray<T>* rays, Hit<T>* hits, std::size_t n) noexcept {
+LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const IntervalPacket<T>* iv,
+                         LaneMask mask) noexcept {
+    using S = Simd<T, Arch>;
+    constexpr int step = kStep<T, Arch>;
+    unsigned out = 0;
+    if (s.bvh != nullptr) {
+        for (int l = 0; l < kPacketSize; ++l) {
+            if (((mask >> l) & 1u) == 0) continue;
+            T o[3], d[3], lo, hi, t;
+            std::int32_t id;
+            packet_ray(p, iv, l, s.epsilon, o, d, lo, hi);
+            if (bvh_query<T, Arch, F, false, true>(s, o, d, lo, hi, t, id)) out |= 1u << l;
+        }
+        return LaneMask(out);
+    }
+    for (int o = 0; o < kPacketSize; o += step) {
+        const auto r = packet_lanes<T, Arch>(p, iv, mask, o, s.epsilon);
+        auto g = Gather<T, Arch, true>::start(r.tmax);
+        if (xsimd::any(r.valid)) traverse<T, Arch, F, kPaired<T, Arch>, false, true>(s, r, g);
+        const unsigned bits = S::bits(g.hit);
+        for (int l = 0; l < step; ++l) {
+            const unsigned lane = kPaired<T, Arch> ? ((bits >> (2 * l)) | (bits >> (2 * l + 1))) & 1u : (bits >> l) & 1u;
+            out |= lane << (o + l);
+        }
+    }
+    return LaneMask(out);
+}
+
+/// W rays of a stream from ray `base` (`count` of them) as lanes, with their intervals.
+template <class T, class Arch>
+inline RayLanes<T, Arch> stream_lanes(const RayStream<T>& rs, std::size_t base, int count, T epsilon) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
     constexpr int W = S::W;
-    for (std::size_t base = 0; base < n; base += W) {
-        const int count = int(n - base < std::size_t(W) ? n - base : std::size_t(W));
-        alignas(64) T ox[W], oy[W], oz[W], dx[W], dy[W], dz[W], t[W];
-        std::int32_t id[W];
-        for (int l = 0; l < W; ++l) {
-            const Ray<T>& ray = rays[base + std::size_t(l < count ? l : 0)];
-            ox[l] = ray.ox, oy[l] = ray.oy, oz[l] = ray.oz, dx[l] = ray.dx, dy[l] = ray.dy, dz[l] = ray.dz;
+    alignas(64) T ox[W], oy[W], oz[W], dx[W], dy[W], dz[W], lo[W], hi[W];
+    for (int l = 0; l < W; ++l) {
+        const std::size_t i = base + std::size_t(l < count ? l : 0);
+        const T* o = rs.origin + i * rs.stride;
+        const T* d = rs.direction + i * rs.stride;
+        ox[l] = o[0], oy[l] = o[1], oz[l] = o[2], dx[l] = d[0], dy[l] = d[1], dz[l] = d[2];
+        lo[l] = rs.tmin != nullptr ? rs.tmin[i * rs.interval_stride] : epsilon;
+        hi[l] = rs.tmax != nullptr ? rs.tmax[i * rs.interval_stride] : std::numeric_limits<T>::infinity();
+    }
+    return make_lanes<T, Arch>(B::load_aligned(ox), B::load_aligned(oy), B::load_aligned(oz), B::load_aligned(dx),
+                               B::load_aligned(dy), B::load_aligned(dz), S::lanes((1u << count) - 1u, 0),
+                               B::load_aligned(lo), B::load_aligned(hi));
+}
+
+template <class T, class Arch, unsigned F>
+void stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, const HitStream<T>& hs) noexcept {
+    using S = Simd<T, Arch>;
+    constexpr int W = S::W;
+    if (s.bvh != nullptr) {
+        for (std::size_t i = 0; i < rs.count; ++i) {
+            T o[3], d[3], lo, hi, t;
+            std::int32_t id;
+            stream_ray(rs, i, s.epsilon, o, d, lo, hi);
+            bvh_query<T, Arch, F, false, false>(s, o, d, lo, hi, t, id);
+            if (hs.t != nullptr) hs.t[i * hs.t_stride] = t;
+            if (hs.id != nullptr) hs.id[i * hs.id_stride] = id;
         }
-        const auto r = make_lanes<T, Arch>(B::load_aligned(ox), B::load_aligned(oy), B::load_aligned(oz),
-                                           B::load_aligned(dx), B::load_aligned(dy), B::load_aligned(dz),
-                                           S::lanes((1u << count) - 1u, 0), s.epsilon);
-        B best_t = S::inf(), best_id(T(-1));
-        traverse<T, Arch, F>(s, r, best_t, best_id);
-        unscaled(r, best_t).store_aligned(t);
-        alignas(64) T ids[W];
-        best_id.store_aligned(ids);
-        for (int l = 0; l < count; ++l) id[l] = std::int32_t(ids[l]);
-        for (int l = 0; l < count; ++l) hits[base + std::size_t(l)] = Hit<T>{t[l], id[l]};
+        return;
+    }
+    for (std::size_t base = 0; base < rs.count; base += W) {
+        const int count = int(rs.count - base < std::size_t(W) ? rs.count - base : std::size_t(W));
+        const auto r = stream_lanes<T, Arch>(rs, base, count, s.epsilon);
+        auto g = Gather<T, Arch, false>::start(r.tmax);
+        traverse<T, Arch, F>(s, r, g);
+        alignas(64) T t[W];
+        alignas(64) std::int32_t id[W];
+        unscaled(r, g.t).store_aligned(t);
+        store_ids<T, Arch>(g.id, id);
+        for (int l = 0; l < count; ++l) {
+            const std::size_t i = base + std::size_t(l);
+            if (hs.t != nullptr) hs.t[i * hs.t_stride] = t[l];
+            if (hs.id != nullptr) hs.id[i * hs.id_stride] = id[l];
+        }
+    }
+}
+
+template <class T, class Arch, unsigned F>
+void occluded_stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, std::uint8_t* out) noexcept {
+    using S = Simd<T, Arch>;
+    constexpr int W = S::W;
+    if (s.bvh != nullptr) {
+        for (std::size_t i = 0; i < rs.count; ++i) {
+            T o[3], d[3], lo, hi, t;
+            std::int32_t id;
+            stream_ray(rs, i, s.epsilon, o, d, lo, hi);
+            out[i] = bvh_query<T, Arch, F, false, true>(s, o, d, lo, hi, t, id) ? 1 : 0;
+        }
+        return;
+    }
+    for (std::size_t base = 0; base < rs.count; base += W) {
+        const int count = int(rs.count - base < std::size_t(W) ? rs.count - base : std::size_t(W));
+        const auto r = stream_lanes<T, Arch>(rs, base, count, s.epsilon);
+        auto g = Gather<T, Arch, true>::start(r.tmax);
+        if (xsimd::any(r.valid)) traverse<T, Arch, F, false, false, true>(s, r, g);
+        const unsigned bits = S::bits(g.hit);
+        for (int l = 0; l < count; ++l) out[base + std::size_t(l)] = std::uint8_t((bits >> l) & 1u);
     }
 }
 

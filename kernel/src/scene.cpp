@@ -30,7 +30,30 @@ std::string Scene::describe() const {
     return std::string("isa=") + to_string(m.isa) +
            " quadratic=" + (m.quadratic == Quadratic::stable ? "stable" : "textbook") +
            " objects=" + std::to_string(m.objects.size()) + " spheres=" + std::to_string(m.spheres) +
-           " planes=" + std::to_string(m.planes) + " kernel=" + kind + " precisions=" + precisions;
+           " planes=" + std::to_string(m.planes) + " kernel=" + kind + " precisions=" + precisions +
+           (m.accel == Accel::bvh ? " accel=bvh8 nodes=" + std::to_string(m.bvh.nodes.size()) +
+                                        " leaves=" + std::to_string(m.bvh.leaves) + " depth=" + std::to_string(m.bvh.depth)
+                                  : std::string(" accel=none"));
+}
+
+Accel Scene::accel() const noexcept { return impl_->accel; }
+
+namespace {
+template <class V>
+std::size_t bytes(const V& v) noexcept { return v.capacity() * sizeof(typename V::value_type); }
+
+template <class T>
+std::size_t soa_bytes(const detail::SoaArrays<T>& a) noexcept {
+    std::size_t n = 0;
+    for (const auto* v : {&a.cx, &a.cy, &a.cz, &a.r, &a.r2, &a.sid, &a.px, &a.py, &a.pz, &a.nx, &a.ny, &a.nz, &a.pid})
+        n += bytes(*v);
+    return n;
+}
+}  // namespace
+
+std::size_t Scene::memory_bytes() const noexcept {
+    const Impl& m = *impl_;
+    return sizeof(Impl) + bytes(m.bvh.nodes) + bytes(m.objects) + bytes(m.palette) + bytes(m.palette8) + soa_bytes(m.f32) + soa_bytes(m.f64);
 }
 
 namespace {
@@ -67,6 +90,19 @@ void clear(HitPacket<T>& h) noexcept {
     for (int l = 0; l < kPacketSize; ++l) h.t[l] = std::numeric_limits<T>::infinity(), h.id[l] = -1;
 }
 
+// The stream forms as in-place RayStream/HitStream views of the host's spans.
+template <class T>
+RayStream<T> as_stream(std::span<const Ray<T>> rays, const Interval<T>* iv) noexcept {
+    RayStream<T> rs{&rays.data()->ox, &rays.data()->dx, rays.size(), sizeof(Ray<T>) / sizeof(T)};
+    if (iv != nullptr) rs.tmin = &iv->tmin, rs.tmax = &iv->tmax, rs.interval_stride = sizeof(Interval<T>) / sizeof(T);
+    return rs;
+}
+
+template <class T>
+HitStream<T> as_hits(std::span<Hit<T>> hits) noexcept {
+    return {&hits.data()->t, &hits.data()->id, sizeof(Hit<T>) / sizeof(T), sizeof(Hit<T>) / sizeof(std::int32_t)};
+}
+
 }  // namespace
 
 template <class T>
@@ -74,7 +110,17 @@ Status Scene::intersect(const RayPacket<T>& rays, HitPacket<T>& hits, LaneMask a
                         HitGeometry<T>* geometry) const noexcept {
     const Impl& m = *impl_;
     if (!m.supports<T>()) return clear(hits), Status::unsupported_precision;
-    m.kernels_for<T>().packet[m.variant](m.soa<T>().view, rays, hits, active);
+    m.kernels_for<T>().packet[m.variant](m.soa<T>().view, rays, nullptr, hits, active);
+    if (geometry != nullptr) fill_geometry(m, rays, hits, *geometry);
+    return Status::ok;
+}
+
+template <class T>
+Status Scene::intersect(const RayPacket<T>& rays, const IntervalPacket<T>& intervals, HitPacket<T>& hits,
+                        LaneMask active, HitGeometry<T>* geometry) const noexcept {
+    const Impl& m = *impl_;
+    if (!m.supports<T>()) return clear(hits), Status::unsupported_precision;
+    m.kernels_for<T>().packet[m.variant](m.soa<T>().view, rays, &intervals, hits, active);
     if (geometry != nullptr) fill_geometry(m, rays, hits, *geometry);
     return Status::ok;
 }
@@ -84,25 +130,99 @@ Status Scene::intersect(const CoherentPacket<T>& rays, HitPacket<T>& hits, LaneM
                         HitGeometry<T>* geometry) const noexcept {
     const Impl& m = *impl_;
     if (!m.supports<T>()) return clear(hits), Status::unsupported_precision;
-    m.kernels_for<T>().coherent[m.variant](m.soa<T>().view, rays, hits, active);
+    m.kernels_for<T>().coherent[m.variant](m.soa<T>().view, rays, nullptr, hits, active);
     if (geometry != nullptr) fill_geometry(m, rays, hits, *geometry);
     return Status::ok;
 }
 
 template <class T>
 Status Scene::intersect(std::span<const Ray<T>> rays, std::span<Hit<T>> hits) const noexcept {
-    const Impl& m = *impl_;
     if (rays.size() != hits.size()) return Status::size_mismatch;
+    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
+    return intersect(as_stream(rays, static_cast<const Interval<T>*>(nullptr)), as_hits(hits));
+}
+
+template <class T>
+Status Scene::intersect(std::span<const Ray<T>> rays, std::span<const Interval<T>> intervals,
+                        std::span<Hit<T>> hits) const noexcept {
+    if (rays.size() != hits.size() || rays.size() != intervals.size()) return Status::size_mismatch;
+    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
+    return intersect(as_stream(rays, intervals.data()), as_hits(hits));
+}
+
+template <class T>
+Status Scene::intersect(const RayStream<T>& rays, const HitStream<T>& hits) const noexcept {
+    const Impl& m = *impl_;
     if (!m.supports<T>()) return Status::unsupported_precision;
-    m.kernels_for<T>().stream[m.variant](m.soa<T>().view, rays.data(), hits.data(), rays.size());
+    if (rays.count == 0) return Status::ok;
+    if (rays.origin == nullptr || rays.direction == nullptr) return Status::invalid_argument;
+    m.kernels_for<T>().stream[m.variant](m.soa<T>().view, rays, hits);
     return Status::ok;
 }
 
-template Status Scene::intersect(const RayPacket<float>&, HitPacket<float>&, LaneMask, HitGeometry<float>*) const noexcept;
-template Status Scene::intersect(const RayPacket<double>&, HitPacket<double>&, LaneMask, HitGeometry<double>*) const noexcept;
-template Status Scene::intersect(const CoherentPacket<float>&, HitPacket<float>&, LaneMask, HitGeometry<float>*) const noexcept;
-template Status Scene::intersect(const CoherentPacket<double>&, HitPacket<double>&, LaneMask, HitGeometry<double>*) const noexcept;
-template Status Scene::intersect(std::span<const Ray<float>>, std::span<Hit<float>>) const noexcept;
-template Status Scene::intersect(std::span<const Ray<double>>, std::span<Hit<double>>) const noexcept;
+template <class T>
+Status Scene::occluded(const RayPacket<T>& rays, LaneMask& occluded, LaneMask active) const noexcept {
+    const Impl& m = *impl_;
+    occluded = 0;
+    if (!m.supports<T>()) return Status::unsupported_precision;
+    occluded = m.kernels_for<T>().occluded[m.variant](m.soa<T>().view, rays, nullptr, active);
+    return Status::ok;
+}
+
+template <class T>
+Status Scene::occluded(const RayPacket<T>& rays, const IntervalPacket<T>& intervals, LaneMask& occluded,
+                       LaneMask active) const noexcept {
+    const Impl& m = *impl_;
+    occluded = 0;
+    if (!m.supports<T>()) return Status::unsupported_precision;
+    occluded = m.kernels_for<T>().occluded[m.variant](m.soa<T>().view, rays, &intervals, active);
+    return Status::ok;
+}
+
+template <class T>
+Status Scene::occluded(std::span<const Ray<T>> rays, std::span<std::uint8_t> occluded) const noexcept {
+    if (rays.size() != occluded.size()) return Status::size_mismatch;
+    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
+    return this->occluded(as_stream(rays, static_cast<const Interval<T>*>(nullptr)), occluded.data());
+}
+
+template <class T>
+Status Scene::occluded(std::span<const Ray<T>> rays, std::span<const Interval<T>> intervals,
+                       std::span<std::uint8_t> occluded) const noexcept {
+    if (rays.size() != occluded.size() || rays.size() != intervals.size()) return Status::size_mismatch;
+    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
+    return this->occluded(as_stream(rays, intervals.data()), occluded.data());
+}
+
+template <class T>
+Status Scene::occluded(const RayStream<T>& rays, std::uint8_t* out) const noexcept {
+    const Impl& m = *impl_;
+    if (!m.supports<T>()) return Status::unsupported_precision;
+    if (rays.count == 0) return Status::ok;
+    if (rays.origin == nullptr || rays.direction == nullptr || out == nullptr) return Status::invalid_argument;
+    m.kernels_for<T>().occluded_stream[m.variant](m.soa<T>().view, rays, out);
+    return Status::ok;
+}
+
+#define LANECAST_SCENE_QUERIES(T)                                                                                  \
+    template Status Scene::intersect(const RayPacket<T>&, HitPacket<T>&, LaneMask, HitGeometry<T>*) const noexcept; \
+    template Status Scene::intersect(const RayPacket<T>&, const IntervalPacket<T>&, HitPacket<T>&, LaneMask,      \
+                                     HitGeometry<T>*) const noexcept;                                             \
+    template Status Scene::intersect(const CoherentPacket<T>&, HitPacket<T>&, LaneMask, HitGeometry<T>*)          \
+        const noexcept;                                                                                           \
+    template Status Scene::intersect(std::span<const Ray<T>>, std::span<Hit<T>>) const noexcept;                   \
+    template Status Scene::intersect(std::span<const Ray<T>>, std::span<const Interval<T>>, std::span<Hit<T>>)    \
+        const noexcept;                                                                                           \
+    template Status Scene::intersect(const RayStream<T>&, const HitStream<T>&) const noexcept;                     \
+    template Status Scene::occluded(const RayPacket<T>&, LaneMask&, LaneMask) const noexcept;                      \
+    template Status Scene::occluded(const RayPacket<T>&, const IntervalPacket<T>&, LaneMask&, LaneMask)           \
+        const noexcept;                                                                                           \
+    template Status Scene::occluded(std::span<const Ray<T>>, std::span<std::uint8_t>) const noexcept;              \
+    template Status Scene::occluded(std::span<const Ray<T>>, std::span<const Interval<T>>,                         \
+                                    std::span<std::uint8_t>) const noexcept;                                      \
+    template Status Scene::occluded(const RayStream<T>&, std::uint8_t*) const noexcept;
+LANECAST_SCENE_QUERIES(float)
+LANECAST_SCENE_QUERIES(double)
+#undef LANECAST_SCENE_QUERIES
 
 }  // namespace lanecast

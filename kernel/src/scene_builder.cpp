@@ -1,6 +1,8 @@
 // SceneBuilder: collects descriptions, validates them once, and freezes them into SoA arrays.
 #include "display_map.hpp"
+#include "object_id.hpp"
 #include "scene_impl.hpp"
+#include "bvh_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,14 +17,18 @@ SceneBuilder& SceneBuilder::epsilon(double e) { epsilon_ = e; return *this; }
 SceneBuilder& SceneBuilder::quadratic(Quadratic q) { quadratic_ = q; return *this; }
 SceneBuilder& SceneBuilder::background(Color c) { background_ = c; return *this; }
 SceneBuilder& SceneBuilder::isa(Isa i) { isa_ = i; return *this; }
+SceneBuilder& SceneBuilder::accel(Accel a) { accel_ = a; return *this; }
+SceneBuilder& SceneBuilder::reserve(std::size_t n) { objects_.reserve(n); return *this; }
 
 namespace {
 
 // Largest magnitude whose square is finite in float: a float query squares coordinate
 // differences and radii, so larger values would overflow silently (DESIGN.md §3).
 constexpr double kFloatSquareLimit = 1.8446742e19;  // ≈ sqrt(FLT_MAX)
-// Object ids travel through the kernel as T; float represents integers exactly up to 2^24.
-constexpr std::size_t kFloatMaxObjects = std::size_t(1) << 24;
+// Object ids travel through float lanes as offset 32-bit patterns (object_id.hpp), double
+// lanes as exact integers; both end at the largest int32.
+constexpr std::size_t kFloatMaxObjects = std::size_t(detail::kMaxFloatId) + 1;
+constexpr std::size_t kMaxObjects = std::size_t(0x7FFFFFFF);
 
 bool finite3(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 double max_abs(const Vec3& v) { return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z))); }
@@ -53,34 +59,42 @@ std::string check(std::size_t id, const PlaneDesc& p, bool want_float) {
     return "";
 }
 
+// Never-hit entries after the last sphere: the paired kernels read objects i and i + 1, and a
+// BVH leaf reads whole vectors of up to 16 spheres from its first (traverse.hpp, bvh_traverse.hpp).
+constexpr std::size_t kSpherePad = 17;
+
+// The SoA arrays of one precision; spheres in the order `spheres` lists their ids (id order,
+// or the BVH's leaf order), planes in id order.
 template <class T>
-void fill(detail::SoaArrays<T>& a, const std::vector<Scene::Impl::Object>& objects, T epsilon) {
-    for (std::size_t id = 0; id < objects.size(); ++id) {
-        const auto& o = objects[id];
-        if (o.is_sphere) {
-            const T r = T(o.sphere.radius);
-            a.cx.push_back(T(o.sphere.center.x)), a.cy.push_back(T(o.sphere.center.y)), a.cz.push_back(T(o.sphere.center.z));
-            a.r.push_back(r), a.r2.push_back(r * r), a.sid.push_back(T(id));
-        } else {
-            a.px.push_back(T(o.plane.point.x)), a.py.push_back(T(o.plane.point.y)), a.pz.push_back(T(o.plane.point.z));
-            a.nx.push_back(T(o.plane.normal.x)), a.ny.push_back(T(o.plane.normal.y)), a.nz.push_back(T(o.plane.normal.z));
-            a.pid.push_back(T(id));
-        }
-    }
-    // Pad each array to an even count with an object that never hits (r² = −inf; a zero
-    // normal gives 0/0), so the paired kernels may read objects i and i + 1 (traverse.hpp).
+void fill(detail::SoaArrays<T>& a, const std::vector<Scene::Impl::Object>& objects,
+          const std::vector<std::uint32_t>& spheres, const std::vector<std::uint32_t>& planes, T epsilon) {
     const T inf = std::numeric_limits<T>::infinity();
-    if (a.cx.size() % 2 != 0) {
+    for (auto* v : {&a.cx, &a.cy, &a.cz, &a.r, &a.r2, &a.sid}) v->reserve(spheres.size() + kSpherePad);
+    for (auto* v : {&a.px, &a.py, &a.pz, &a.nx, &a.ny, &a.nz, &a.pid}) v->reserve(planes.size() + 1);
+    for (const std::uint32_t id : spheres) {
+        const SphereDesc& sd = objects[id].sphere;
+        const T r = T(sd.radius);
+        a.cx.push_back(T(sd.center.x)), a.cy.push_back(T(sd.center.y)), a.cz.push_back(T(sd.center.z));
+        a.r.push_back(r), a.r2.push_back(r * r), a.sid.push_back(detail::encode_id<T>(id));
+    }
+    for (const std::uint32_t id : planes) {
+        const PlaneDesc& pd = objects[id].plane;
+        a.px.push_back(T(pd.point.x)), a.py.push_back(T(pd.point.y)), a.pz.push_back(T(pd.point.z));
+        a.nx.push_back(T(pd.normal.x)), a.ny.push_back(T(pd.normal.y)), a.nz.push_back(T(pd.normal.z));
+        a.pid.push_back(detail::encode_id<T>(id));
+    }
+    // Pad with objects that never hit (r² = −inf; a zero normal gives 0/0): spheres by
+    // kSpherePad, planes to an even count (the paired kernels read planes i and i + 1).
+    for (std::size_t k = 0; k < kSpherePad; ++k) {
         a.cx.push_back(0), a.cy.push_back(0), a.cz.push_back(0), a.r.push_back(0), a.r2.push_back(-inf);
-        a.sid.push_back(T(-1));
+        a.sid.push_back(detail::encode_id<T>(-1));
     }
     if (a.px.size() % 2 != 0) {
         a.px.push_back(0), a.py.push_back(0), a.pz.push_back(0), a.nx.push_back(0), a.ny.push_back(0), a.nz.push_back(0);
-        a.pid.push_back(T(-1));
+        a.pid.push_back(detail::encode_id<T>(-1));
     }
-    const std::size_t ns = objects.size() - std::size_t(std::count_if(objects.begin(), objects.end(), [](const auto& o) { return !o.is_sphere; }));
-    a.view = {{a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), ns},
-              {a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(), a.nz.data(), a.pid.data(), objects.size() - ns},
+    a.view = {{a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), spheres.size()},
+              {a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(), a.nz.data(), a.pid.data(), planes.size()},
               epsilon};
 }
 
@@ -90,8 +104,10 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
     const bool want_float = p != Precisions::double_only;
     if (!std::isfinite(epsilon_) || epsilon_ < 0) return Expected<Scene>::failure("epsilon: must be finite and >= 0");
     if (!valid_color(background_)) return Expected<Scene>::failure("background: components must be finite and >= 0");
-    if (want_float && objects_.size() >= kFloatMaxObjects)
-        return Expected<Scene>::failure("objects: more than 2^24 objects cannot be answered in float (build for double only)");
+    if (objects_.size() > kMaxObjects)
+        return Expected<Scene>::failure("objects: more than 2^31 - 1 objects (ids are 32-bit)");
+    if (want_float && objects_.size() > kFloatMaxObjects)
+        return Expected<Scene>::failure("objects: more than 2^31 - 2^24 objects cannot be answered in float (build for double only)");
     auto isa = detail::resolve_isa(isa_);
     if (!isa) return Expected<Scene>::failure(isa.error());
 
@@ -124,8 +140,17 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
     impl->variant = (impl->spheres ? detail::kSpheres : 0u) | (impl->planes ? detail::kPlanes : 0u) |
                     (quadratic_ == Quadratic::textbook ? detail::kTextbook : 0u);
     impl->kernels = detail::kernels_for_isa(impl->isa);
-    if (impl->has_float) fill(impl->f32, impl->objects, float(epsilon_));
-    if (impl->has_double) fill(impl->f64, impl->objects, epsilon_);
+    std::vector<std::uint32_t> spheres, planes;
+    spheres.reserve(impl->spheres), planes.reserve(impl->planes);
+    for (std::size_t id = 0; id < impl->objects.size(); ++id) (impl->objects[id].is_sphere ? spheres : planes).push_back(std::uint32_t(id));
+    const bool bvh = accel_ == Accel::bvh || (accel_ == Accel::automatic && impl->spheres >= detail::kBvhCrossover);
+    if (bvh && !spheres.empty()) {
+        spheres = detail::build_scene_bvh(impl->objects, spheres, impl->kernels.f32.lanes, impl->bvh);
+        impl->accel = Accel::bvh;
+    }
+    if (impl->has_float) fill(impl->f32, impl->objects, spheres, planes, float(epsilon_));
+    if (impl->has_double) fill(impl->f64, impl->objects, spheres, planes, epsilon_);
+    if (impl->accel == Accel::bvh) impl->f32.view.bvh = impl->f64.view.bvh = &impl->bvh;
     return Scene(std::move(impl));
 }
 

@@ -2,6 +2,7 @@
 // What a built scene holds: the descriptions (double, id order), the hot SoA arrays in float
 // and double (colours kept apart), and the kernels chosen for it at build time.
 #include "aligned_vector.hpp"
+#include "bvh.hpp"
 #include "kernel_set.hpp"
 
 #include <lanecast/scene.hpp>
@@ -39,6 +40,8 @@ struct Scene::Impl {
     bool has_float = false, has_double = false;
     unsigned variant = 0;  ///< detail::Feature bits
     detail::KernelSet kernels{};
+    Accel accel = Accel::none;  ///< none or bvh (then the sphere SoA arrays are in leaf order)
+    detail::Bvh bvh;
     detail::SoaArrays<float> f32;
     detail::SoaArrays<double> f64;
 

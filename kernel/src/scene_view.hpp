@@ -5,8 +5,8 @@
 
 namespace lanecast::detail {
 
-/// Spheres: centre, radius, r², and the object id stored as T (exact: ids < 2^24 for float)
-/// so the nearest-id reduction can use the same select as t.
+/// Spheres: centre, radius, r², and the object id carried as T (object_id.hpp) so the
+/// nearest-id reduction can use the same select as t.
 template <class T>
 struct SphereView {
     const T *cx, *cy, *cz, *r, *r2, *id;
@@ -20,11 +20,16 @@ struct PlaneView {
     std::size_t n;
 };
 
+struct Bvh;
+
+/// What a kernel reads of a scene. With `bvh` set, the sphere arrays are in the BVH's leaf
+/// order (not id order) and every query traverses the tree (bvh_traverse.hpp).
 template <class T>
 struct SceneView {
     SphereView<T> spheres;
     PlaneView<T> planes;
     T epsilon;
+    const Bvh* bvh = nullptr;
 };
 
 }  // namespace lanecast::detail

@@ -32,13 +32,7 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
     alignas(64) T ts[W];
     alignas(64) std::int32_t ids[W];
     t.store_aligned(ts);
-    if constexpr (sizeof(T) == 4) {
-        xsimd::to_int(id).store_aligned(ids);
-    } else {
-        alignas(64) T idt[W];
-        id.store_aligned(idt);
-        for (int l = 0; l < W; ++l) ids[l] = std::int32_t(idt[l]);
-    }
+    store_ids<T, Arch>(id, ids);
     // Locals: the byte stores below may alias anything, so fields read through `tl` would be
     // reloaded after every store.
     double* const t_out = tl.t_out;
@@ -98,7 +92,7 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
     constexpr int BH = W / BW;          // rows per vector
     constexpr int NSUB = 8 / BW;        // vectors per tile row
     constexpr unsigned kFull = (1u << W) - 1u;
-    const B eps(tl.epsilon), zw(tl.zw), zero(T(0)), minus_one(T(-1));
+    const B eps(tl.epsilon), zw(tl.zw), zero(T(0)), minus_one(T(-1)), no_id = S::no_id();
 
     // Per tile: the x of each lane and which columns exist; rows only change y.
     B xv[NSUB];
@@ -124,10 +118,13 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
             const bool full = bits == kFull;
             const M active = full ? all : S::lanes(bits, 0);
             // Inactive lanes start at −inf: they never commit and never hold up the early exit.
-            B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = minus_one;
+            B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = no_id;
             if constexpr (Planes) {
-                const RayLanes<T, Arch> ray{xv[k], yv, zw, zero, zero, minus_one, B(T(1)), B(T(1)), B(T(1)), active, eps, B(T(1)), false};
-                planes_nearest<T, Arch>(tl.planes, ray, eps, best_t, best_id);
+                const RayLanes<T, Arch> ray{xv[k], yv, zw, zero, zero, minus_one, B(T(1)), B(T(1)), B(T(1)),
+                                            active, eps, S::inf(), B(T(1)), false};
+                Gather<T, Arch, false> g{best_t, best_id, active};
+                planes_nearest<T, Arch>(tl.planes, ray, g);
+                best_t = g.t, best_id = g.id;
             }
             const int row_lo = tl.r0 + r, row_hi = row_lo + BH - 1;
             for (std::size_t i = 0; i < tl.ns; ++i) {

@@ -13,46 +13,50 @@ namespace lanecast::detail {
 namespace {
 
 /// Rescales lanes whose d·d is not a normal number (|d| beyond ~2^±63 in float) by a power
-/// of two, d' = d·2^−k with k the exponent of max |d|: exact, and t' = t·2^k, so epsilon
-/// becomes epsilon·2^k and t is scaled back by 2^−k after the traversal. Rare: scalar code.
+/// of two, d' = d·2^−k with k the exponent of max |d|: exact, and t' = t·2^k, so the interval
+/// [tmin, tmax] becomes [tmin·2^k, tmax·2^k] and t is scaled back by 2^−k after the traversal.
+/// Rare: scalar code.
 template <class T, class Arch>
-void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd, T epsilon) noexcept {
+void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd) noexcept {
     using B = typename Simd<T, Arch>::B;
     constexpr int W = Simd<T, Arch>::W;
-    alignas(64) T dx[W], dy[W], dz[W], eps[W], scale[W], flag[W];
+    alignas(64) T dx[W], dy[W], dz[W], lo[W], hi[W], scale[W], flag[W];
     r.dx.store_aligned(dx), r.dy.store_aligned(dy), r.dz.store_aligned(dz);
+    r.eps.store_aligned(lo), r.tmax.store_aligned(hi);
     xsimd::select(odd, B(T(1)), B(T(0))).store_aligned(flag);
     for (int l = 0; l < W; ++l) {
-        eps[l] = epsilon, scale[l] = T(1);
+        scale[l] = T(1);
         if (flag[l] == T(0)) continue;
         const int k = std::ilogb(std::fmax(std::fabs(dx[l]), std::fmax(std::fabs(dy[l]), std::fabs(dz[l]))));
         // 2^−k must itself be a normal number: shorter directions (subnormal d) stay a miss.
         if (k <= std::numeric_limits<T>::min_exponent || k >= std::numeric_limits<T>::max_exponent - 1) continue;
         dx[l] = std::ldexp(dx[l], -k), dy[l] = std::ldexp(dy[l], -k), dz[l] = std::ldexp(dz[l], -k);
-        eps[l] = std::ldexp(epsilon, k), scale[l] = std::ldexp(T(1), -k);
+        lo[l] = std::ldexp(lo[l], k), hi[l] = std::ldexp(hi[l], k), scale[l] = std::ldexp(T(1), -k);
     }
     r.dx = B::load_aligned(dx), r.dy = B::load_aligned(dy), r.dz = B::load_aligned(dz);
-    r.eps = B::load_aligned(eps), r.t_scale = B::load_aligned(scale);
+    r.eps = B::load_aligned(lo), r.tmax = B::load_aligned(hi), r.t_scale = B::load_aligned(scale);
     r.scaled = true;
 }
 
 /// Per-packet terms of W rays: d·d, its reciprocal and root, and which lanes are valid rays
-/// (active, finite, with a non-zero direction — else the lane misses, DESIGN.md §5).
+/// (active, finite, with a non-zero direction and tmin < tmax — else the lane misses,
+/// docs/design.md §5, §14). `tmin`/`tmax` are the interval (the scene's epsilon and +inf by default).
 template <class T, class Arch>
 inline RayLanes<T, Arch> make_lanes(typename Simd<T, Arch>::B ox, typename Simd<T, Arch>::B oy,
                                     typename Simd<T, Arch>::B oz, typename Simd<T, Arch>::B dx,
                                     typename Simd<T, Arch>::B dy, typename Simd<T, Arch>::B dz,
-                                    typename Simd<T, Arch>::M active, T epsilon) noexcept {
+                                    typename Simd<T, Arch>::M active, typename Simd<T, Arch>::B tmin,
+                                    typename Simd<T, Arch>::B tmax) noexcept {
     using B = typename Simd<T, Arch>::B;
     const B big(std::numeric_limits<T>::max()), zero(T(0));
-    RayLanes<T, Arch> r{ox, oy, oz, dx, dy, dz, {}, {}, {}, active, B(epsilon), B(T(1)), false};
+    RayLanes<T, Arch> r{ox, oy, oz, dx, dy, dz, {}, {}, {}, active, tmin, tmax, B(T(1)), false};
     r.valid = r.valid & (xsimd::abs(ox) <= big) & (xsimd::abs(oy) <= big) & (xsimd::abs(oz) <= big) &
               (xsimd::abs(dx) <= big) & (xsimd::abs(dy) <= big) & (xsimd::abs(dz) <= big) &
-              ((dx != zero) | (dy != zero) | (dz != zero));
+              ((dx != zero) | (dy != zero) | (dz != zero)) & (tmin < tmax);
     r.a = dx * dx + dy * dy + dz * dz;
     const auto normal = (r.a >= B(std::numeric_limits<T>::min())) & (r.a <= big);
     if (xsimd::any(r.valid & !normal)) {
-        rescale_lanes(r, r.valid & !normal, epsilon);
+        rescale_lanes(r, r.valid & !normal);
         r.a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
     }
     r.valid = r.valid & (r.a >= B(std::numeric_limits<T>::min())) & (r.a <= big);
@@ -61,9 +65,11 @@ inline RayLanes<T, Arch> make_lanes(typename Simd<T, Arch>::B ox, typename Simd<
     return r;
 }
 
-/// t of each lane in its caller's units (undoes rescale_lanes).
+/// The nearest-hit t of each lane in its caller's units: +inf where nothing was committed
+/// below tmax (the traversal starts best_t at tmax), then rescale_lanes undone.
 template <class T, class Arch>
 inline typename Simd<T, Arch>::B unscaled(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B t) noexcept {
+    t = xsimd::select(t < r.tmax, t, Simd<T, Arch>::inf());
     return r.scaled ? t * r.t_scale : t;
 }
 
@@ -90,46 +96,52 @@ struct Fetch {
 
 /// Every plane against W rays. Planes are visited after spheres (or after a tile's
 /// front-to-back spheres), so ids are not increasing here: ties are broken explicitly.
-template <class T, class Arch, bool Paired = false>
-inline void planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B eps,
-                           typename Simd<T, Arch>::B& best_t, typename Simd<T, Arch>::B& best_id) noexcept {
+/// Returns true when an occlusion query may stop.
+template <class T, class Arch, bool Paired = false, bool AnyHit = false>
+inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, Gather<T, Arch, AnyHit>& g) noexcept {
     using S = Simd<T, Arch>;
     using G = Fetch<T, Arch, Paired>;
     for (std::size_t i = 0; i < pl.n; i += G::step) {
         typename S::M ok;
         const auto t = plane_hit<T, Arch>(r, G::at(pl.px, i), G::at(pl.py, i), G::at(pl.pz, i), G::at(pl.nx, i),
-                                          G::at(pl.ny, i), G::at(pl.nz, i), eps, ok);
-        S::template commit<true>(ok, t, G::at(pl.id, i), best_t, best_id);
+                                          G::at(pl.ny, i), G::at(pl.nz, i), r.eps, ok);
+        if (g.template add<true>(ok, t, G::at(pl.id, i), r.valid)) return true;
     }
+    return false;
 }
 
-/// Visits all objects for one vector of rays; `best_t`/`best_id` start at +inf/−1.
-/// Spheres come in id order (per lane), so their commits need no tie-break. `Ortho`: the rays
-/// are orthographic, d = (0, 0, −1), and spheres take the divide-free solve of ortho_solve.hpp.
-template <class T, class Arch, unsigned F, bool Paired = false, bool Ortho = false>
-inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r,
-                     typename Simd<T, Arch>::B& best_t, typename Simd<T, Arch>::B& best_id) noexcept {
+/// One sphere (or a pair, or W leaf spheres) against the rays of `r`: the solve the variant
+/// names. `Ortho`: d = (0, 0, −1), the divide-free solve of ortho_solve.hpp.
+template <class T, class Arch, unsigned F, bool Ortho>
+inline typename Simd<T, Arch>::B sphere_solve(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B cx,
+                                              typename Simd<T, Arch>::B cy, typename Simd<T, Arch>::B cz,
+                                              typename Simd<T, Arch>::B r2, typename Simd<T, Arch>::M& ok) noexcept {
+    ok = r.valid;
+    if constexpr (Ortho)
+        return ortho_sphere<T, Arch>(r.ox - cx, r.oy - cy, r.oz - cz, r2, r.eps, ok);
+    else if constexpr ((F & kTextbook) != 0)
+        return sphere_textbook<T, Arch>(r, cx, cy, cz, r2, r.eps, ok);
+    else
+        return sphere_stable<T, Arch>(r, cx, cy, cz, r2, r.eps, ok);
+}
+
+/// Visits all objects for one vector of rays; `g` starts at Gather::start(tmax).
+/// Spheres come in id order (per lane), so their commits need no tie-break.
+template <class T, class Arch, unsigned F, bool Paired = false, bool Ortho = false, bool AnyHit = false>
+inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, AnyHit>& g) noexcept {
     using S = Simd<T, Arch>;
-    using B = typename S::B;
     using G = Fetch<T, Arch, Paired>;
-    const B eps = r.eps;
     if constexpr ((F & kSpheres) != 0) {
         const SphereView<T>& sp = s.spheres;
         for (std::size_t i = 0; i < sp.n; i += G::step) {
-            typename S::M ok = r.valid;
-            B t;
-            if constexpr (Ortho)
-                t = ortho_sphere<T, Arch>(r.ox - G::at(sp.cx, i), r.oy - G::at(sp.cy, i), r.oz - G::at(sp.cz, i),
-                                          G::at(sp.r2, i), eps, ok);
-            else if constexpr ((F & kTextbook) != 0)
-                t = sphere_textbook<T, Arch>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i), G::at(sp.r2, i), eps, ok);
-            else
-                t = sphere_stable<T, Arch>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i), G::at(sp.r2, i), eps, ok);
+            typename S::M ok;
+            const auto t = sphere_solve<T, Arch, F, Ortho>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i),
+                                                           G::at(sp.r2, i), ok);
             if (xsimd::none(ok)) continue;
-            S::template commit<false>(ok, t, G::at(sp.id, i), best_t, best_id);
+            if (g.template add<false>(ok, t, G::at(sp.id, i), r.valid)) return;
         }
     }
-    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, Paired>(s.planes, r, eps, best_t, best_id);
+    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, Paired, AnyHit>(s.planes, r, g);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ lanecast_add_test(kernel_semantics_test
   semantics_cases_test.cpp
   semantics_invalid_rays_test.cpp
   semantics_geometry_test.cpp
-  semantics_scene_test.cpp)
+  semantics_scene_test.cpp
+  semantics_interval_test.cpp)
 target_link_libraries(kernel_semantics_test PRIVATE lanecast_kernel_test_support)
 
 lanecast_add_test(kernel_validation_test

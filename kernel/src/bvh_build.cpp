@@ -1,0 +1,169 @@
+// Binned-SAH construction of the 8-wide BVH (Wald 2007, "On fast Construction of SAH-based
+// Bounding Volume Hierarchies"): each node starts as one cluster of spheres and splits the
+// cluster of largest surface area by the best of 16 centroid bins until it has 8 children.
+#include "bvh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace lanecast::detail {
+
+namespace {
+
+constexpr int kBins = 16;
+// Beyond this depth clusters are split at their median: the tree depth stays logarithmic
+// whatever the distribution, so the traversal's fixed stack (bvh_traverse.hpp) cannot overflow.
+constexpr int kSahDepth = 32;
+
+struct Box {
+    float lo[3] = {INFINITY, INFINITY, INFINITY};
+    float hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    void grow(const Box& b) noexcept {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], b.lo[a]), hi[a] = std::max(hi[a], b.hi[a]);
+    }
+    void grow(const float* p) noexcept {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+    }
+    [[nodiscard]] double area() const noexcept {
+        const double x = double(hi[0]) - lo[0], y = double(hi[1]) - lo[1], z = double(hi[2]) - lo[2];
+        return x < 0 ? 0.0 : x * y + y * z + z * x;
+    }
+};
+
+struct Cluster {
+    std::uint32_t begin, end;
+    Box box, centroids;
+    [[nodiscard]] std::uint32_t size() const noexcept { return end - begin; }
+};
+
+class Builder {
+public:
+    Builder(const BvhInput& in, int leaf_max, Bvh& out, std::vector<std::uint32_t>& order)
+        : in_(in), leaf_max_(std::uint32_t(leaf_max)), out_(out), idx_(order) {
+        idx_.resize(in.n);
+        cen_.resize(3 * in.n);
+        for (std::uint32_t i = 0; i < in.n; ++i) {
+            idx_[i] = i;
+            cen_[3 * i] = 0.5f * (in.lo_x[i] + in.hi_x[i]);
+            cen_[3 * i + 1] = 0.5f * (in.lo_y[i] + in.hi_y[i]);
+            cen_[3 * i + 2] = 0.5f * (in.lo_z[i] + in.hi_z[i]);
+        }
+    }
+
+    void run() {
+        out_.nodes.clear();
+        out_.nodes.reserve(in_.n / 4 + 1);
+        out_.leaves = 0, out_.depth = 0;
+        node(bounds(0, std::uint32_t(in_.n)), 1);
+    }
+
+private:
+    Box prim(std::uint32_t i) const noexcept {
+        Box b;
+        b.lo[0] = in_.lo_x[i], b.lo[1] = in_.lo_y[i], b.lo[2] = in_.lo_z[i];
+        b.hi[0] = in_.hi_x[i], b.hi[1] = in_.hi_y[i], b.hi[2] = in_.hi_z[i];
+        return b;
+    }
+
+    Cluster bounds(std::uint32_t begin, std::uint32_t end) const noexcept {
+        Cluster c{begin, end, {}, {}};
+        for (std::uint32_t k = begin; k < end; ++k) c.box.grow(prim(idx_[k])), c.centroids.grow(&cen_[3 * idx_[k]]);
+        return c;
+    }
+
+    // Splits `c` in two (both non-empty): the best binned SAH plane on the axis of largest
+    // centroid extent, or the median position when the centroids coincide or the tree is deep.
+    std::pair<Cluster, Cluster> split(const Cluster& c, int depth) {
+        int axis = 0;
+        for (int a = 1; a < 3; ++a)
+            if (c.centroids.hi[a] - c.centroids.lo[a] > c.centroids.hi[axis] - c.centroids.lo[axis]) axis = a;
+        const float lo = c.centroids.lo[axis], extent = c.centroids.hi[axis] - lo;
+        std::uint32_t mid = c.begin + c.size() / 2;
+        if (extent > 0 && depth <= kSahDepth) {
+            const float scale = float(kBins) / extent;
+            auto bin = [&](std::uint32_t i) { return std::min(kBins - 1, int((cen_[3 * i + axis] - lo) * scale)); };
+            Box boxes[kBins];
+            std::uint32_t counts[kBins] = {};
+            for (std::uint32_t k = c.begin; k < c.end; ++k) {
+                const int b = bin(idx_[k]);
+                boxes[b].grow(prim(idx_[k])), counts[b] += 1;
+            }
+            double right_area[kBins];
+            Box acc;
+            for (int b = kBins - 1; b > 0; --b) acc.grow(boxes[b]), right_area[b] = acc.area();
+            acc = Box{};
+            double best = std::numeric_limits<double>::infinity();
+            int best_bin = -1;
+            std::uint32_t left = 0;
+            for (int b = 1; b < kBins; ++b) {
+                acc.grow(boxes[b - 1]), left += counts[b - 1];
+                const double cost = acc.area() * left + right_area[b] * (c.size() - left);
+                if (left > 0 && left < c.size() && cost < best) best = cost, best_bin = b;
+            }
+            if (best_bin > 0) {
+                auto* split_at = std::partition(idx_.data() + c.begin, idx_.data() + c.end,
+                                                [&](std::uint32_t i) { return bin(i) < best_bin; });
+                mid = std::uint32_t(split_at - idx_.data());
+            }
+        }
+        return {bounds(c.begin, mid), bounds(mid, c.end)};
+    }
+
+    // Builds the node for cluster `c` (more than leaf_max spheres) and returns its index.
+    std::uint32_t node(const Cluster& c, int depth) {
+        out_.depth = std::max(out_.depth, depth);
+        Cluster kids[kBvhWidth] = {c};
+        int n = 1;
+        while (n < kBvhWidth) {
+            int pick = -1;
+            for (int k = 0; k < n; ++k)
+                if (kids[k].size() > 1 && (pick < 0 || worth(kids[k]) > worth(kids[pick]))) pick = k;
+            if (pick < 0 || (n > 1 && worth(kids[pick]).first == 0)) break;
+            auto [a, b] = split(kids[pick], depth);
+            kids[pick] = a, kids[n++] = b;
+        }
+        const std::uint32_t self = std::uint32_t(out_.nodes.size());
+        out_.nodes.emplace_back();
+        for (int k = 0; k < kBvhWidth; ++k) {
+            BvhNode& nd = out_.nodes[self];
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = INFINITY, nd.box[a + 3][k] = -INFINITY;
+            nd.first[k] = 0, nd.count[k] = 0;
+            if (k >= n) continue;
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = kids[k].box.lo[a], nd.box[a + 3][k] = kids[k].box.hi[a];
+            if (kids[k].size() <= leaf_max_) {
+                nd.first[k] = kids[k].begin, nd.count[k] = std::uint8_t(kids[k].size());
+                out_.leaves += 1;
+            } else {
+                const std::uint32_t child = node(kids[k], depth + 1);
+                out_.nodes[self].first[k] = child;
+            }
+        }
+        return self;
+    }
+
+    // How much splitting a cluster is worth, compared as (rank, surface area): clusters too
+    // big for a leaf (rank 2) come first; one that fits a leaf is split (rank 1) only while
+    // that leaf would be more than half full; rank 0 is not split.
+    std::pair<int, double> worth(const Cluster& c) const noexcept {
+        const int rank = c.size() > leaf_max_ ? 2 : c.size() > leaf_max_ / 2 ? 1 : 0;
+        return {rank, c.box.area()};
+    }
+
+    const BvhInput& in_;
+    std::uint32_t leaf_max_;
+    Bvh& out_;
+    std::vector<std::uint32_t>& idx_;
+    std::vector<float> cen_;
+};
+
+}  // namespace
+
+void build_bvh(const BvhInput& in, int leaf_max, Bvh& out, std::vector<std::uint32_t>& order) {
+    Builder b(in, leaf_max, out, order);
+    b.run();
+}
+
+}  // namespace lanecast::detail
