@@ -40,7 +40,7 @@ void render_hits_pinhole_packets(const Scene::Impl& m, const ViewPlane& vp, cons
                 p.ox[l] = b.ex, p.oy[l] = b.ey, p.oz[l] = b.ez;
                 p.dx[l] = dx * inv, p.dy[l] = dy * inv, p.dz[l] = dz * inv;
             }
-            k.packet[m.variant](m.soa<T>().view, p, h, lanes_first(n));
+            k.packet[m.variant](m.soa<T>().view, p, nullptr, h, lanes_first(n));
             for (int l = 0; l < n; ++l) write_pixel(out, vp, r, c0 + l, double(h.t[l]), h.id[l]);
         }
     }
