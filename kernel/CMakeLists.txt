@@ -7,11 +7,14 @@ find_package(OpenMP REQUIRED)
 set(lanecast_isa_sources
   src/isa_sse42.cpp
   src/isa_avx2.cpp
-  src/isa_avx512.cpp)
-set_source_files_properties(src/isa_sse42.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2;-mpopcnt")
-set_source_files_properties(src/isa_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
+  src/isa_avx512.cpp
+  src/pinhole_isa_sse42.cpp
+  src/pinhole_isa_avx2.cpp
+  src/pinhole_isa_avx512.cpp)
+set_source_files_properties(src/isa_sse42.cpp src/pinhole_isa_sse42.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2;-mpopcnt")
+set_source_files_properties(src/isa_avx2.cpp src/pinhole_isa_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
 # -Wno-(maybe-)uninitialized: GCC 12 false positives inside its own avx512fintrin.h.
-set_source_files_properties(src/isa_avx512.cpp PROPERTIES
+set_source_files_properties(src/isa_avx512.cpp src/pinhole_isa_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx2;-mpopcnt;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>")
 
 add_library(lanecast_kernel
@@ -25,6 +28,8 @@ add_library(lanecast_kernel
   src/ortho_render.cpp
   src/camera.cpp
   src/pinhole_packets.cpp
+  src/pinhole_bins.cpp
+  src/pinhole_render.cpp
   src/tracers.cpp
   src/render.cpp
   src/display.cpp

@@ -10,7 +10,7 @@ target_link_libraries(lanecast_scalar_ref INTERFACE quadmath)
 
 if(LANECAST_BUILD_TESTS)
   # The top level enables testing before adding this directory, so CTest sees the test.
-  add_executable(scalar_ref_selftest selftest.cpp selftest_render.cpp)
+  add_executable(scalar_ref_selftest selftest.cpp selftest_render.cpp selftest_camera.cpp)
   target_link_libraries(scalar_ref_selftest PRIVATE lanecast::scalar_ref lanecast::warnings)
   add_test(NAME scalar_ref_selftest COMMAND scalar_ref_selftest)
 endif()

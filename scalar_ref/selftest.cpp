@@ -174,6 +174,7 @@ void run_hit_cases() {
 int main() {
     selftest::run_hit_cases();
     selftest::run_render_cases();
+    selftest::run_camera_cases();
     if (selftest::failures != 0) {
         std::fprintf(stderr, "scalar_ref_selftest: %d check(s) failed\n", selftest::failures);
         return 1;

@@ -46,4 +46,7 @@ void run_hit_cases();
 /// Render and display cases (selftest_render.cpp) for every precision and formulation.
 void run_render_cases();
 
+/// Pinhole camera and interval/occlusion cases (selftest_camera.cpp).
+void run_camera_cases();
+
 }  // namespace selftest

@@ -46,14 +46,6 @@ void render_hits_pinhole_packets(const Scene::Impl& m, const ViewPlane& vp, cons
     }
 }
 
-template <class T>
-void render_hits_pinhole(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt, int threads,
-                         const HitTargets& out) {
-    render_hits_pinhole_packets<T>(m, vp, opt.camera.pinhole, threads, out);
-}
-
-template void render_hits_pinhole<float>(const Scene::Impl&, const ViewPlane&, const RenderOptions&, int, const HitTargets&);
-template void render_hits_pinhole<double>(const Scene::Impl&, const ViewPlane&, const RenderOptions&, int, const HitTargets&);
 template void render_hits_pinhole_packets<float>(const Scene::Impl&, const ViewPlane&, const PinholeCamera&, int,
                                                  const HitTargets&);
 template void render_hits_pinhole_packets<double>(const Scene::Impl&, const ViewPlane&, const PinholeCamera&, int,

@@ -80,6 +80,25 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
     }
 }
 
+/// The x of each lane of a tile's NSUB vectors per row (lane l: column c0 + k·BW + l % BW, from
+/// `xs`, padded to whole 8-column tiles) and which of those columns exist (c < w).
+template <class T, class Arch>
+inline void tile_columns(const T* xs, int c0, int w, typename Simd<T, Arch>::B* xv, unsigned* colbits) noexcept {
+    using B = typename Simd<T, Arch>::B;
+    constexpr int W = Simd<T, Arch>::W;
+    constexpr int BW = W >= 8 ? 8 : W;
+    for (int k = 0; k < 8 / BW; ++k) {
+        alignas(64) T xa[W];
+        colbits[k] = 0;
+        for (int l = 0; l < W; ++l) {
+            const int c = k * BW + l % BW;
+            xa[l] = xs[c0 + c];
+            if (c < w) colbits[k] |= 1u << l;
+        }
+        xv[k] = B::load_aligned(xa);
+    }
+}
+
 /// `Binned`: the tile's spheres are front to back, so the loop stops once every lane's hit is
 /// nearer than the next lower bound, and it skips spheres whose disk misses the vector's rows.
 template <class T, class Arch, bool Planes, bool Binned>
@@ -97,16 +116,7 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
     // Per tile: the x of each lane and which columns exist; rows only change y.
     B xv[NSUB];
     unsigned colbits[NSUB];
-    for (int k = 0; k < NSUB; ++k) {
-        alignas(64) T xa[W];
-        colbits[k] = 0;
-        for (int l = 0; l < W; ++l) {
-            const int c = k * BW + l % BW;
-            xa[l] = tl.xs[tl.c0 + c];  // xs is padded to a multiple of 8 columns
-            if (c < tl.w) colbits[k] |= 1u << l;
-        }
-        xv[k] = B::load_aligned(xa);
-    }
+    tile_columns<T, Arch>(tl.xs, tl.c0, tl.w, xv, colbits);
     const M upper = S::lanes(BH > 1 ? ~0u << BW : 0u, 0);  // lanes of a vector's second row
     const M all = S::lanes(~0u, 0);
     for (int r = 0; r < tl.h; r += BH) {

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 namespace lctest {
 namespace {
 
@@ -18,6 +20,8 @@ struct Case {
     std::string figure;
     lanecast::Quadratic quadratic;
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.figure << (c.quadratic == lanecast::Quadratic::stable ? " stable" : " textbook"); }
 
 class PinholeEquivalence : public testing::TestWithParam<Case> {};
 

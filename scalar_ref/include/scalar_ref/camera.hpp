@@ -2,6 +2,7 @@
 /// \file camera.hpp
 /// The book's Camera base (Suffern ch. 8, Listings 8.1, 8.2): eye, look-at point, up vector
 /// and the orthonormal frame u, v, w, with a virtual render_scene.
+#include <scalar_ref/ref_math.hpp>
 #include <scalar_ref/render_output.hpp>
 #include <scalar_ref/vector3d.hpp>
 
@@ -31,7 +32,7 @@ public:
     virtual ~Camera() = default;
 
     /// Renders the world through this camera: one hit record and display bytes per pixel of w.vp.
-    [[nodiscard]] virtual RenderOutput<Real> render_scene(const World<Real>& w) const = 0;
+    [[nodiscard]] virtual RenderOutput<Real> render_scene(const World<Real>& world) const = 0;
 
     /// Listing 8.2: w = (eye − lookat)/|eye − lookat|, u = (up × w)/|up × w|, v = w × u.
     /// The book special-cases a vertical view; here (docs/design.md §13) a degenerate camera is

@@ -28,12 +28,12 @@ public:
     /// eye through x = s′((c − hres/2) + 0.5), y = s′((r − vres/2) + 0.5). The frame must have
     /// been computed (compute_uvw). Throws std::invalid_argument if hres or vres ≤ 0, d or
     /// zoom is not > 0, or the world has no tracer.
-    [[nodiscard]] RenderOutput<Real> render_scene(const World<Real>& w) const override {
-        const ViewPlane& vp = w.vp;
+    [[nodiscard]] RenderOutput<Real> render_scene(const World<Real>& world) const override {
+        const ViewPlane& vp = world.vp;
         if (vp.hres <= 0 || vp.vres <= 0) throw std::invalid_argument("scalar_ref: hres and vres must be > 0");
         if (!(d > Real(0)) || !(zoom > Real(0))) throw std::invalid_argument("scalar_ref: d and zoom must be > 0");
-        if (!w.tracer_ptr) throw std::invalid_argument("scalar_ref: World has no tracer");
-        RenderOutput<Real> out = w.blank_output();
+        if (!world.tracer_ptr) throw std::invalid_argument("scalar_ref: World has no tracer");
+        RenderOutput<Real> out = world.blank_output();
         const Real s = static_cast<Real>(vp.s) / zoom;
         Ray<Real> ray;
         ray.o = this->eye;
@@ -42,7 +42,7 @@ public:
                 const Real x = s * ((Real(c) - Real(vp.hres) / Real(2)) + Real(0.5));
                 const Real y = s * ((Real(r) - Real(vp.vres) / Real(2)) + Real(0.5));
                 ray.d = ray_direction(x, y);
-                w.record_pixel(r, c, ray, out);
+                world.record_pixel(r, c, ray, out);
             }
         return out;
     }
