@@ -67,9 +67,10 @@ void pinhole_tile_kernel(const PinholeTile<T>& tl) noexcept {
             const B dy = (xv[k] * B(tl.uy) + yv * B(tl.vy)) - B(tl.dwy);
             const B dz = (xv[k] * B(tl.uz) + yv * B(tl.vz)) - B(tl.dwz);
             const B inv = B(T(1)) / xsimd::sqrt((dx * dx + dy * dy) + dz * dz);
-            const RayLanes<T, Arch> ray = make_lanes<T, Arch>(ex, ey, ez, dx * inv, dy * inv, dz * inv, active, tl.epsilon);
+            const RayLanes<T, Arch> ray =
+                make_lanes<T, Arch>(ex, ey, ez, dx * inv, dy * inv, dz * inv, active, B(tl.epsilon), S::inf());
             // Inactive lanes start at −inf: they never commit and never hold up the early exit.
-            B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id(T(-1));
+            B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = S::no_id();
             for (std::size_t i = 0; i < tl.ns; ++i) {
                 if constexpr (Binned) {
                     if (xsimd::all(best_t < B(tl.lower[i]))) break;
@@ -80,7 +81,11 @@ void pinhole_tile_kernel(const PinholeTile<T>& tl) noexcept {
                 if (xsimd::none(ok)) continue;
                 S::template commit<true>(ok, t, B(tl.id[i]), best_t, best_id);
             }
-            if constexpr (Planes) planes_nearest<T, Arch>(tl.planes, ray, ray.eps, best_t, best_id);
+            if constexpr (Planes) {
+                Gather<T, Arch, false> g{best_t, best_id, active};
+                planes_nearest<T, Arch>(tl.planes, ray, g);
+                best_t = g.t, best_id = g.id;
+            }
             store_block<T, Arch>(out, r, k * BW, bits, unscaled(ray, best_t), best_id);
         }
     }
