@@ -1,0 +1,21 @@
+// The Python module `lanecast` (docs/design.md §16): Scene, load_scene, render, version.
+#include "py_scene.hpp"
+#include "render_binding.hpp"
+
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+PYBIND11_MODULE(lanecast, m) {
+    namespace py = pybind11;
+    using namespace pybind11::literals;
+    m.doc() = "lanecast: SIMD ray casting of spheres and planes on numpy arrays";
+    m.attr("version") = LANECAST_VERSION;
+    m.attr("__version__") = LANECAST_VERSION;
+    lanecast::python::bind_scene(m);
+    m.def("load_scene", &lanecast::python::scene_from_file, "path"_a, "quadratic"_a = "stable",
+          "precisions"_a = "both",
+          "A scene file (the JSON format of `lanecast render --scene`) or a built-in scene name "
+          "('chapter3-opener', ...). Raises ValueError with the loader's message.");
+    lanecast::python::bind_render(m);
+}

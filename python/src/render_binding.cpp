@@ -1,0 +1,65 @@
+// lanecast.render: the kernel's render_image through a scene's view plane, as an (H, W, 3)
+// uint8 array (docs/design.md §10, §16).
+#include "names.hpp"
+#include "py_scene.hpp"
+#include "render_binding.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cstring>
+#include <optional>
+
+namespace lanecast::python {
+namespace {
+
+namespace py = pybind11;
+
+py::array_t<std::uint8_t> render_array(const PyScene& self, std::optional<int> hres, std::optional<int> vres,
+                                       std::optional<double> pixel_size, std::optional<double> gamma,
+                                       std::optional<double> zw, const std::string& tracer, const std::string& tone,
+                                       const std::string& precision, int threads, bool binning) {
+    ViewPlane view = self.view;
+    view.hres = hres.value_or(view.hres);
+    view.vres = vres.value_or(view.vres);
+    view.pixel_size = pixel_size.value_or(view.pixel_size);
+    view.gamma = gamma.value_or(view.gamma);
+    view.zw = zw.value_or(view.zw);
+    if (threads < 0) throw py::value_error("threads: expected 0 (all cores) or a positive count");
+    RenderOptions options;
+    options.precision = to_precision(precision);
+    options.tracer = to_tracer(tracer);
+    options.threads = threads;
+    options.binning = binning;
+    const ToneMap tone_map = to_tone(tone);
+
+    Image8 image;
+    Status status;
+    {
+        py::gil_scoped_release release;
+        status = render_image(image, self.scene, view, options, tone_map);
+    }
+    if (status != Status::ok) {
+        // render() checks the same admission rules first and says what is wrong.
+        const auto failed = render(self.scene, view, options);
+        throw py::value_error(failed ? std::string(to_string(status)) : failed.error());
+    }
+    py::array_t<std::uint8_t> out({py::ssize_t{image.height}, py::ssize_t{image.width}, py::ssize_t{3}});
+    std::memcpy(out.mutable_data(), image.rgb.data(), image.rgb.size());
+    return out;
+}
+
+}  // namespace
+
+void bind_render(py::module_& m) {
+    using namespace pybind11::literals;
+    m.def("render", &render_array, "scene"_a, "hres"_a = py::none(), "vres"_a = py::none(),
+          "pixel_size"_a = py::none(), "gamma"_a = py::none(), "zw"_a = py::none(), "tracer"_a = "colour",
+          "tone"_a = "max-to-one", "precision"_a = "float", "threads"_a = 0, "binning"_a = true,
+          R"(Renders the scene through its view plane (the scene file's, else 200x200, pixel size 1,
+gamma 1, zw 100; each keyword overrides one field) to an (vres, hres, 3) uint8 array, rows top to
+bottom as `lanecast render` writes its PNG. tracer: "colour", "depth", "normal" or "id"; tone:
+"max-to-one" or "clamp"; threads: 0 = all cores. The GIL is released while rendering.)");
+}
+
+}  // namespace lanecast::python

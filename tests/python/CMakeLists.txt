@@ -1,0 +1,15 @@
+# The pytest suites of the Python module and of the Dask example (docs/design.md §16), run by
+# Debian's interpreter (the one the module was built for) with the module's build directory on
+# PYTHONPATH. An empty collection (pytest's exit status 5) fails like any other non-zero status.
+set(lanecast_pytest_env
+  "PYTHONPATH=$<TARGET_FILE_DIR:lanecast_python>"
+  "LANECAST_EXE=$<TARGET_FILE:lanecast>"
+  "LANECAST_SCENES_DIR=${PROJECT_SOURCE_DIR}/examples/scenes"
+  "PYTHONDONTWRITEBYTECODE=1")
+set(lanecast_pytest ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --rootdir=${CMAKE_CURRENT_SOURCE_DIR})
+
+add_test(NAME python.module
+  COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR} --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_dask_example.py)
+add_test(NAME python.dask_example COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_dask_example.py)
+set_tests_properties(python.module python.dask_example PROPERTIES ENVIRONMENT "${lanecast_pytest_env}")
+set_tests_properties(python.dask_example PROPERTIES TIMEOUT 600)
