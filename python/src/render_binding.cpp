@@ -9,16 +9,43 @@
 
 #include <cstring>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace lanecast::python {
 namespace {
 
 namespace py = pybind11;
 
+/// A pinhole camera from a dict {"eye", "look_at", "up": 3 numbers; "distance", "zoom":
+/// numbers}, every key optional (PinholeCamera's defaults). ValueError names the bad key.
+Camera pinhole_from(const py::dict& spec) {
+    Camera camera;
+    camera.projection = Projection::pinhole;
+    PinholeCamera& p = camera.pinhole;
+    for (const auto& [key_object, value] : spec) {
+        const std::string key = py::str(key_object);
+        auto vec = [&](Vec3& out) {
+            const auto v = py::cast<std::vector<double>>(value);
+            if (v.size() != 3) throw py::value_error("camera: " + key + ": expected 3 numbers");
+            out = {v[0], v[1], v[2]};
+        };
+        if (key == "eye") vec(p.eye);
+        else if (key == "look_at") vec(p.look_at);
+        else if (key == "up") vec(p.up);
+        else if (key == "distance") p.distance = py::cast<double>(value);
+        else if (key == "zoom") p.zoom = py::cast<double>(value);
+        else throw py::value_error("camera: unknown key '" + key + "' (eye, look_at, up, distance, zoom)");
+    }
+    if (const std::string why = check_camera(camera); !why.empty()) throw py::value_error(why);
+    return camera;
+}
+
 py::array_t<std::uint8_t> render_array(const PyScene& self, std::optional<int> hres, std::optional<int> vres,
                                        std::optional<double> pixel_size, std::optional<double> gamma,
                                        std::optional<double> zw, const std::string& tracer, const std::string& tone,
-                                       const std::string& precision, int threads, bool binning) {
+                                       const std::string& precision, int threads, bool binning,
+                                       std::optional<py::dict> camera) {
     ViewPlane view = self.view;
     view.hres = hres.value_or(view.hres);
     view.vres = vres.value_or(view.vres);
@@ -31,6 +58,7 @@ py::array_t<std::uint8_t> render_array(const PyScene& self, std::optional<int> h
     options.tracer = to_tracer(tracer);
     options.threads = threads;
     options.binning = binning;
+    if (camera) options.camera = pinhole_from(*camera);
     const ToneMap tone_map = to_tone(tone);
 
     Image8 image;
@@ -56,10 +84,13 @@ void bind_render(py::module_& m) {
     m.def("render", &render_array, "scene"_a, "hres"_a = py::none(), "vres"_a = py::none(),
           "pixel_size"_a = py::none(), "gamma"_a = py::none(), "zw"_a = py::none(), "tracer"_a = "colour",
           "tone"_a = "max-to-one", "precision"_a = "float", "threads"_a = 0, "binning"_a = true,
+          "camera"_a = py::none(),
           R"(Renders the scene through its view plane (the scene file's, else 200x200, pixel size 1,
 gamma 1, zw 100; each keyword overrides one field) to an (vres, hres, 3) uint8 array, rows top to
 bottom as `lanecast render` writes its PNG. tracer: "colour", "depth", "normal" or "id"; tone:
-"max-to-one" or "clamp"; threads: 0 = all cores. The GIL is released while rendering.)");
+"max-to-one" or "clamp"; threads: 0 = all cores. camera: None (the orthographic view plane) or a
+pinhole camera dict(eye=(0, 0, 500), look_at=(0, 0, 0), up=(0, 1, 0), distance=400, zoom=1), any
+key omitted taking that default. The GIL is released while rendering.)");
 }
 
 }  // namespace lanecast::python

@@ -54,3 +54,25 @@ def test_render_of_a_scene_from_arrays_uses_the_default_view_plane():
 def test_bad_view_planes_raise_value_error(kwargs, message):
     with pytest.raises(ValueError, match=message):
         lanecast.render(lanecast.load_scene("fig3-18-red-sphere"), **kwargs)
+
+
+def test_pinhole_camera_sees_the_sphere_from_the_side():
+    """Figure 3.18's sphere (radius 85 at the origin) seen by a pinhole camera from +x: red at the
+    centre, background in the corners; from -x it covers about as many pixels (symmetry, up to
+    rounding on the rim)."""
+    scene = lanecast.load_scene("fig3-18-red-sphere")
+    right = lanecast.render(scene, camera=dict(eye=(500, 0, 0), look_at=(0, 0, 0), distance=400))
+    left = lanecast.render(scene, camera=dict(eye=(-500, 0, 0)), hres=200, vres=200)
+    assert right[100, 100].tolist() == [255, 0, 0] and right[0, 0].tolist() == [0, 0, 0]
+    covered_right, covered_left = (right[:, :, 0] > 0).sum(), (left[:, :, 0] > 0).sum()
+    assert covered_right > 1000 and abs(int(covered_right) - int(covered_left)) <= covered_right // 100
+    assert not np.array_equal(right, lanecast.render(scene)), "the camera was ignored"
+
+
+@pytest.mark.parametrize("camera, message", [
+    (dict(eye=(0, 0, 0)), "camera: eye equals look_at"), (dict(zoom=-1.0), "zoom"),
+    (dict(fov=30), "camera: unknown key 'fov'"), (dict(up=(0, 1)), "camera: up: expected 3 numbers"),
+])
+def test_bad_cameras_raise_value_error(camera, message):
+    with pytest.raises(ValueError, match=message):
+        lanecast.render(lanecast.load_scene("fig3-18-red-sphere"), camera=camera)
