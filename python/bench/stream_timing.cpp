@@ -23,7 +23,7 @@ template <class T>
 int run(const lanecast::Scene& scene, const std::string& path, int repeats) {
     std::ifstream in(path, std::ios::binary);
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.eof() || bytes.size() % (6 * sizeof(T)) != 0) {
+    if (!in.is_open() || in.bad() || bytes.size() % (6 * sizeof(T)) != 0) {
         std::fprintf(stderr, "lanecast_stream_timing: %s: expected rows of 6 %s\n", path.c_str(),
                      sizeof(T) == 4 ? "float32" : "float64");
         return 2;
