@@ -20,6 +20,7 @@ add_executable(lanecast_bench
   reference_render.cpp
   render_engines.cpp
   render_benchmarks.cpp
+  pinhole_benchmarks.cpp
   intersect_workloads.cpp
   intersect_engines.cpp
   intersect_benchmarks.cpp

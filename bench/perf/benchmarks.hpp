@@ -15,6 +15,10 @@ inline constexpr std::array<std::size_t, 6> kSweepCounts{1, 10, 100, 1000, 10000
 /// binning:off), kernel_image (render_image: float 1 and 2 threads, double), scalar_ref, embree.
 void register_render_benchmarks();
 
+/// render/<scene>/pinhole/<engine>/<precision>/threads:<n>: chapter3-opener and random-100000
+/// through the cameras of pinhole_cameras.hpp; kernel, kernel_image, scalar_ref, embree.
+void register_pinhole_benchmarks();
+
 /// intersect/<workload>/<rays>/<engine>/<precision>, rays = general | coherent, and
 /// nan_lanes/spheres:256/<rays>/kernel/float/nan:<k>.
 void register_intersect_benchmarks();
