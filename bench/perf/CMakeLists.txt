@@ -6,10 +6,10 @@ if(NOT TARGET lanecast::scenefile)
 endif()
 
 if(embree_FOUND)
-  set(lanecast_bench_embree embree_engine.cpp)
+  set(lanecast_bench_embree embree_engine.cpp embree_scale.cpp)
 else()
   message(STATUS "lanecast_bench: Embree 3 not found; building without the embree engine")
-  set(lanecast_bench_embree embree_absent.cpp)
+  set(lanecast_bench_embree embree_absent.cpp embree_scale_absent.cpp)
 endif()
 
 add_executable(lanecast_bench
@@ -24,6 +24,9 @@ add_executable(lanecast_bench
   intersect_workloads.cpp
   intersect_engines.cpp
   intersect_benchmarks.cpp
+  alloc_meter.cpp
+  scale_workload.cpp
+  scale_benchmarks.cpp
   ${lanecast_bench_embree})
 target_link_libraries(lanecast_bench PRIVATE
   lanecast::kernel lanecast::scalar_ref lanecast::scenefile benchmark::benchmark lanecast::warnings)

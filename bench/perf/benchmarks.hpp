@@ -29,4 +29,8 @@ void register_render_sweep();
 /// sweep/intersect/<n>/<engine>/<precision>: general rays against random scenes.
 void register_intersect_sweep();
 
+/// scale/<n>/<pinhole|incoherent>/<packet|stream>/<kernel|kernel_bruteforce|embree>/<precision>,
+/// occluded/<n>/<packet|stream>/<engine>/float and build/<n>/<kernel|embree> (scale_benchmarks.cpp).
+void register_scale_benchmarks();
+
 }  // namespace lanecast::bench

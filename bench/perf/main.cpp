@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     lanecast::bench::register_intersect_benchmarks();
     lanecast::bench::register_render_sweep();
     lanecast::bench::register_intersect_sweep();
+    lanecast::bench::register_scale_benchmarks();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

@@ -19,6 +19,8 @@
 #include "bvh.hpp"
 #include "traverse.hpp"
 
+#include <immintrin.h>
+
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -32,20 +34,21 @@ namespace {
 template <class Arch>
 using BoxArch = std::conditional_t<(xsimd::batch<float, Arch>::size >= 8), xsimd::avx2, Arch>;
 
+/// x rounded to float and moved outward by 2^−22 relative: at least x (up) or at most x
+/// (down) for finite x, without nextafter (this runs once per ray and per leaf hit).
 inline float float_up(double x) noexcept {
-    float f = float(x);
-    if (double(f) < x) f = std::nextafter(f, INFINITY);
-    return f;
+    const float f = float(x);
+    return f + std::fabs(f) * 0x1p-22f;
 }
 inline float float_down(double x) noexcept {
-    float f = float(x);
-    if (double(f) > x) f = std::nextafter(f, -INFINITY);
-    return f;
+    const float f = float(x);
+    return f - std::fabs(f) * 0x1p-22f;
 }
 
-/// One ray in the boxes' float space: direction scaled by 2^−e so its largest component lies
-/// in [1, 2) (exact in double, then rounded to float: any error is far below the pad), so
-/// t_box = t·2^e; origin shifted by ±pad per slab side.
+/// One ray in the boxes' float space. Double directions beyond 2^±60 are scaled by 2^−e
+/// first (exact) so that their float reciprocals stay finite; then t_box = t·2^e. The origin
+/// is shifted by ±pad per slab side, the pad grown by 2^−22 relative so that rounding the
+/// shifted origin to float cannot undo it.
 struct BoxRay {
     float o_lo[3], o_hi[3];  ///< tested against lower planes / upper planes
     float inv[3];
@@ -57,18 +60,34 @@ struct BoxRay {
 template <class T>
 BoxRay box_ray(const T o[3], const T d[3], double pad) noexcept {
     BoxRay b{};
-    const double m = std::fmax(std::fabs(double(d[0])), std::fmax(std::fabs(double(d[1])), std::fabs(double(d[2]))));
-    const int e = std::ilogb(m);
-    b.to_box = std::ldexp(1.0, e);
-    b.all = !(pad <= 3e38);
+    b.to_box = 1;
+    int e = 0;
+    if constexpr (sizeof(T) > sizeof(float)) {
+        const double m = std::fmax(std::fabs(d[0]), std::fmax(std::fabs(d[1]), std::fabs(d[2])));
+        if (!(m >= 0x1p-60 && m <= 0x1p60)) e = std::ilogb(m), b.to_box = std::ldexp(1.0, e);
+    }
+    b.all = !(pad <= 1e38);
     for (int a = 0; a < 3; ++a) {
-        const double db = std::ldexp(double(d[a]), -e);
+        const double db = e == 0 ? double(d[a]) : std::ldexp(double(d[a]), -e);
+        const double grown = pad + 0x1p-22 * (std::fabs(double(o[a])) + pad);
         b.inv[a] = 1.0f / float(db);  // float(±0) = ±0: ±inf, the sign by the direction's
-        b.o_lo[a] = float_up(double(o[a]) + pad);
-        b.o_hi[a] = float_down(double(o[a]) - pad);
+        b.o_lo[a] = float(double(o[a]) + grown);
+        b.o_hi[a] = float(double(o[a]) - grown);
         b.near[a] = std::signbit(db) ? a + 3 : a;
     }
     return b;
+}
+
+/// Lane l of `m` as bit l (movemask where the ISA has it).
+template <class A>
+inline unsigned lane_bits(xsimd::batch_bool<float, A> m) noexcept {
+    if constexpr (std::is_same_v<A, xsimd::avx2>) {
+        return unsigned(_mm256_movemask_ps(m));
+    } else if constexpr (std::is_base_of_v<xsimd::sse2, A>) {
+        return unsigned(_mm_movemask_ps(m));
+    } else {
+        return Simd<float, A>::bits(m);
+    }
 }
 
 /// Bit c set iff child c of `nd` may hold a hit with tmin < t <= best; `t_near` gets the
@@ -91,10 +110,8 @@ inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, fl
         }
         const F far = hi * F(widen);
         const auto keep = (lo <= far) & (lo <= F(best_box)) & (far > F(tmin_box));
-        lo.store_unaligned(t_near + k);
-        alignas(64) float kf[N];
-        xsimd::select(keep, F(1.0f), F(0.0f)).store_aligned(kf);
-        for (int l = 0; l < N; ++l) bits |= (kf[l] != 0.0f ? 1u : 0u) << (k + l);
+        lo.store_aligned(t_near + k);
+        bits |= lane_bits<BoxArch<Arch>>(keep) << k;
     }
     return bits;
 }
