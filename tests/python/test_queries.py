@@ -50,3 +50,31 @@ def test_threads_give_the_same_bits(threads, precision):
     ids_n, t_n = scene.intersect(o, d, precision=precision, threads=threads)
     assert np.array_equal(ids, ids_n) and same_bits(t, t_n), f"seed 1600, threads {threads}"
     assert np.array_equal(scene.occluded(o, d, precision=precision, threads=threads), ids >= 0)
+
+
+def test_other_python_threads_run_while_rays_are_cast():
+    """The GIL is released during the cast: a Python thread keeps recording timestamps through
+    most of the call. Holding the GIL would leave at most one switch interval (5 ms) of them."""
+    import threading
+    import time
+    scene = lanecast.load_scene("random-1000")
+    o, d = (a.astype(np.float32) for a in random_rays(1800, 1_000_000))
+    stamps, done = [], threading.Event()
+
+    def tick():
+        while not done.is_set():
+            stamps.append(time.perf_counter())
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    try:
+        begin = time.perf_counter()
+        scene.intersect(o, d)
+        end = time.perf_counter()
+    finally:
+        done.set()
+        ticker.join()
+    inside = [s for s in stamps if begin < s < end]
+    assert end - begin > 0.05, "the cast is too short to tell"
+    assert inside and inside[-1] - inside[0] > 0.5 * (end - begin), \
+        f"{len(inside)} timestamps during a {end - begin:.3f} s cast"
