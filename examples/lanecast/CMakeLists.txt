@@ -7,6 +7,7 @@ add_executable(lanecast
   common_options.cpp
   render_command.cpp
   render_view.cpp
+  camera_options.cpp
   cast_command.cpp
   cast_kernel.cpp
   cast_csv.cpp

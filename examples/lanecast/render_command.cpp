@@ -1,4 +1,5 @@
 // `lanecast render` (docs/design.md §11, §13, §15).
+#include "camera_options.hpp"
 #include "choices.hpp"
 #include "commands.hpp"
 #include "render_view.hpp"
@@ -53,6 +54,7 @@ public:
         cmd.add_option("--hres", view_.hres, "override the view plane's columns")->check(CLI::Range(1, kMaxResolution));
         cmd.add_option("--vres", view_.vres, "override the view plane's rows")->check(CLI::Range(1, kMaxResolution));
         cmd.add_option("--pixel-size", view_.pixel_size, "override the pixel size")->check(positive_finite());
+        camera_.add_to(cmd);
         cmd.add_option("--hits", hits_, "also write id,t per pixel (bottom row first) to this CSV file (- = stdout)");
         cmd.add_option("--repeat", repeat_, "render N times and report the best time")
             ->check(CLI::Range(1, 1000000))->capture_default_str();
@@ -75,6 +77,14 @@ public:
         options.tracer = to_tracer(tracer_);
         options.threads = threads_;
         options.binning = !no_binning_;
+        std::vector<std::string> camera_changed;
+        const auto camera = camera_.apply(desc.camera, camera_changed);
+        if (!camera) return fail(camera.error());
+        options.camera = *camera;
+        // The kernel's messages start with what they are about: name that thing's sources.
+        auto source_for = [&](const std::string& message) {
+            return message.starts_with("camera") ? source_of(desc.origin, camera_changed) : rv.source();
+        };
         // Create every output first: an unwritable directory fails before any work, and
         // no file is replaced unless all of them were written completely.
         auto png = scenefile::Output::open(png_path);
@@ -97,7 +107,7 @@ public:
                                    : render_image(image, loaded->scene, view, options, tone);
             if (st != Status::ok) {  // render() says why, before it allocates anything
                 const auto why = render(loaded->scene, view, options);
-                return fail(rv.source() + ": " + (why ? std::string(to_string(st)) : why.error()));
+                return fail(why ? rv.source() + ": " + to_string(st) : source_for(why.error()) + ": " + why.error());
             }
             best = std::min(best, seconds_since(start));
         }
@@ -129,6 +139,7 @@ private:
     std::string tone_ = "max-to-one";
     int threads_ = 0;
     ViewOverrides view_;
+    CameraOptions camera_;
     std::string hits_;
     int repeat_ = 1;
     bool quiet_ = false;

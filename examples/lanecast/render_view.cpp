@@ -4,12 +4,14 @@
 
 namespace lanecast::cli {
 
-std::string ResolvedView::source() const {
-    if (overrides.empty()) return origin;
+std::string source_of(const std::string& origin, const std::vector<std::string>& options) {
+    if (options.empty()) return origin;
     std::string names;
-    for (const auto& o : overrides) names += (names.empty() ? "" : "/") + o;
+    for (const auto& o : options) names += (names.empty() ? "" : "/") + o;
     return names + " (with " + origin + ")";
 }
+
+std::string ResolvedView::source() const { return source_of(origin, overrides); }
 
 ResolvedView resolve_view(const scenefile::SceneDescription& desc, const ViewOverrides& o) {
     ResolvedView r{desc.view, desc.origin, {}};

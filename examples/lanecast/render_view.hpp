@@ -11,6 +11,9 @@
 
 namespace lanecast::cli {
 
+/// "ORIGIN" when `options` is empty, else "--eye/--zoom (with ORIGIN)".
+[[nodiscard]] std::string source_of(const std::string& origin, const std::vector<std::string>& options);
+
 /// --hres, --vres, --pixel-size (0 = not given).
 struct ViewOverrides {
     int hres = 0;

@@ -23,6 +23,8 @@ if(TARGET lanecast)
     cli_pipe_test.cpp
     cli_npy_test.cpp
     cli_memory_test.cpp
+    cli_camera_test.cpp
+    cli_query_test.cpp
     npy_bytes.cpp
     cli_run.cpp
     temp_dir.cpp

@@ -13,7 +13,8 @@ namespace {
 using namespace lanecast::scenefile;
 
 const std::vector<std::string> kNames = {"chapter3-opener", "fig3-18-red-sphere", "fig3-20-two-spheres-plane",
-                                         "fig3-21-two-spheres-plane-300", "random-1000", "random-100000"};
+                                         "fig3-21-two-spheres-plane-300", "random-1000", "random-100000",
+                                         "chapter3-opener-pinhole", "random-100000-pinhole"};
 
 TEST(BuiltinScenes, Names) { EXPECT_EQ(builtin_scene_names(), kNames); }
 
@@ -27,8 +28,8 @@ TEST(BuiltinScenes, OriginNamesTheBuiltin) {
 }
 
 TEST(BuiltinScenes, SizesAndResolutions) {
-    const std::vector<std::size_t> objects = {35, 1, 3, 3, 1000, 100000};
-    const std::vector<int> resolution = {400, 200, 200, 300, 400, 400};
+    const std::vector<std::size_t> objects = {35, 1, 3, 3, 1000, 100000, 35, 100000};
+    const std::vector<int> resolution = {400, 200, 200, 300, 400, 400, 400, 400};
     for (std::size_t i = 0; i < kNames.size(); ++i) {
         SCOPED_TRACE(kNames[i]);
         const auto d = load_builtin(kNames[i]);
@@ -41,6 +42,23 @@ TEST(BuiltinScenes, SizesAndResolutions) {
         const auto scene = build_scene(*d);
         ASSERT_TRUE(scene) << scene.error();
         EXPECT_EQ(scene->size(), objects[i]);
+    }
+}
+
+/// The pinhole built-ins are their base scene through a valid pinhole camera; the others are orthographic.
+TEST(BuiltinScenes, PinholeScenesHaveAValidCamera) {
+    for (const auto& name : kNames) {
+        SCOPED_TRACE(name);
+        const auto d = load_builtin(name);
+        ASSERT_TRUE(d) << d.error();
+        const bool pinhole = name.ends_with("-pinhole");
+        EXPECT_EQ(d->camera.projection, pinhole ? lanecast::Projection::pinhole : lanecast::Projection::orthographic);
+        EXPECT_EQ(lanecast::check_camera(d->camera), "");
+        if (!pinhole) continue;
+        const auto base = load_builtin(name.substr(0, name.size() - 8));
+        ASSERT_TRUE(base);
+        EXPECT_EQ(d->object_count, base->object_count);
+        EXPECT_EQ(d->source.rfind(base->source + "; pinhole camera, eye (", 0), 0u) << d->source;
     }
 }
 
@@ -76,7 +94,8 @@ TEST(BuiltinScenes, LoadSceneChoosesFileOrName) {
     ASSERT_FALSE(unknown);
     EXPECT_EQ(unknown.error(),
               "unknown scene \"fig9\" (not a file; built-in scenes: chapter3-opener, fig3-18-red-sphere, "
-              "fig3-20-two-spheres-plane, fig3-21-two-spheres-plane-300, random-1000, random-100000)");
+              "fig3-20-two-spheres-plane, fig3-21-two-spheres-plane-300, random-1000, random-100000, "
+              "chapter3-opener-pinhole, random-100000-pinhole)");
     const auto missing = load_scene("fig9.json");
     ASSERT_FALSE(missing);
     EXPECT_EQ(missing.error(), "fig9.json: cannot open: No such file or directory");

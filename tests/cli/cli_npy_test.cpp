@@ -2,8 +2,6 @@
 #include "cli_run.hpp"
 #include "npy_bytes.hpp"
 
-#include <scenefile/random_scene.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -16,39 +14,13 @@
 namespace {
 
 using lanecast::testing::CliTest;
+using lanecast::testing::csv_text;
+using lanecast::testing::random_rays;
+using lanecast::testing::rays_dict;
 using lanecast::testing::npy_file;
 using lanecast::testing::npy_floats;
 using lanecast::testing::npy_split;
 using lanecast::testing::read_file;
-
-/// `count` seeded rays through the opener's window, values exact in float (so the CSV text,
-/// the float32 and the float64 arrays hold the same numbers). Returns the flat values.
-std::vector<double> random_rays(std::size_t count, std::size_t columns, std::uint64_t seed) {
-    lanecast::scenefile::SplitMix64 rng(seed);
-    std::vector<double> v;
-    for (std::size_t i = 0; i < count; ++i) {
-        const double row[8] = {rng.uniform(-100, 100), rng.uniform(-100, 100), 100, rng.uniform(-0.1, 0.1),
-                               rng.uniform(-0.1, 0.1), -1, rng.uniform(0, 150), rng.uniform(100, 300)};
-        for (std::size_t k = 0; k < columns; ++k) v.push_back(static_cast<double>(static_cast<float>(row[k])));
-    }
-    return v;
-}
-
-std::string csv_text(const std::vector<double>& v, std::size_t columns) {
-    std::string text;
-    char number[40];
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        std::snprintf(number, sizeof number, "%.17g", v[i]);  // exact as double, hence as float
-        text += number;
-        text += (i + 1) % columns == 0 ? '\n' : ',';
-    }
-    return text;
-}
-
-std::string rays_dict(const char* descr, std::size_t rows, std::size_t columns) {
-    return "{'descr': '" + std::string(descr) + "', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
-           ", " + std::to_string(columns) + "), }";
-}
 
 /// The records of a hits .npy as "id,t" lines, t printed exactly (%.17g of the widened value).
 std::string records_as_lines(const std::string& data, std::size_t t_size) {

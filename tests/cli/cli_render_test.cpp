@@ -97,9 +97,10 @@ TEST_F(CliTest, ScenesListsEveryBuiltin) {
     ASSERT_EQ(r.status, 0) << r.err;
     const auto list = lines(r.out);
     const std::vector<std::string> names = {"chapter3-opener", "fig3-18-red-sphere", "fig3-20-two-spheres-plane",
-                                            "fig3-21-two-spheres-plane-300", "random-1000", "random-100000"};
+                                            "fig3-21-two-spheres-plane-300", "random-1000", "random-100000",
+                                            "chapter3-opener-pinhole", "random-100000-pinhole"};
     const std::vector<std::string> counts = {" 35 objects", " 1 objects", " 3 objects", " 3 objects",
-                                             " 1000 objects", " 100000 objects"};
+                                             " 1000 objects", " 100000 objects", " 35 objects", " 100000 objects"};
     ASSERT_EQ(list.size(), names.size()) << r.out;
     for (std::size_t i = 0; i < names.size(); ++i) {
         EXPECT_EQ(list[i].rfind(names[i] + " ", 0), 0u) << list[i];

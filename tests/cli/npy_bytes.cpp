@@ -1,6 +1,8 @@
 #include "npy_bytes.hpp"
 
-#include <cstdint>
+#include <scenefile/random_scene.hpp>
+
+#include <cstdio>
 #include <cstring>
 
 namespace lanecast::testing {
@@ -38,6 +40,33 @@ NpyParts npy_split(const std::string& file) {
     parts.data = file.substr(10 + len);
     parts.ok = true;
     return parts;
+}
+
+std::vector<double> random_rays(std::size_t count, std::size_t columns, std::uint64_t seed) {
+    lanecast::scenefile::SplitMix64 rng(seed);
+    std::vector<double> v;
+    for (std::size_t i = 0; i < count; ++i) {
+        const double row[8] = {rng.uniform(-100, 100), rng.uniform(-100, 100), 100, rng.uniform(-0.1, 0.1),
+                               rng.uniform(-0.1, 0.1), -1, rng.uniform(0, 150), rng.uniform(100, 300)};
+        for (std::size_t k = 0; k < columns; ++k) v.push_back(static_cast<double>(static_cast<float>(row[k])));
+    }
+    return v;
+}
+
+std::string csv_text(const std::vector<double>& values, std::size_t columns) {
+    std::string text;
+    char number[40];
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        std::snprintf(number, sizeof number, "%.17g", values[i]);  // exact as double, hence as float
+        text += number;
+        text += (i + 1) % columns == 0 ? '\n' : ',';
+    }
+    return text;
+}
+
+std::string rays_dict(const char* descr, std::size_t rows, std::size_t columns) {
+    return "{'descr': '" + std::string(descr) + "', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
+           ", " + std::to_string(columns) + "), }";
 }
 
 }  // namespace lanecast::testing

@@ -2,6 +2,7 @@
 /// \file npy_bytes.hpp
 /// .npy files built and taken apart by hand in the tests, independently of the tool's code.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,14 @@ struct NpyParts {
     std::string data;
 };
 [[nodiscard]] NpyParts npy_split(const std::string& file);
+
+/// `count` seeded rays through the opener's window (z = 100 towards −z, tmin in [0, 150],
+/// tmax in [100, 300] when columns = 8), every value exact in float, so the CSV text, the
+/// float32 and the float64 arrays hold the same numbers. The flat values, row by row.
+[[nodiscard]] std::vector<double> random_rays(std::size_t count, std::size_t columns, std::uint64_t seed);
+/// The values as CSV lines of `columns` numbers, each printed exactly (%.17g).
+[[nodiscard]] std::string csv_text(const std::vector<double>& values, std::size_t columns);
+/// The dict of a (rows, columns) rays array of dtype `descr` ("<f4" or "<f8").
+[[nodiscard]] std::string rays_dict(const char* descr, std::size_t rows, std::size_t columns);
 
 }  // namespace lanecast::testing

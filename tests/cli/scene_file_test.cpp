@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -118,7 +119,55 @@ INSTANTIATE_TEST_SUITE_P(Messages, SceneFileError, ::testing::Values(
     BadScene{R"({"objects": [{"type": "plane", "point": [0, 0, 0], "color": [1, 1, 1]}]})",
              "f.json: objects[0]: missing key \"normal\""},
     BadScene{R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "radius": 2, "color": [1, 1, 1]}]})",
-             "f.json: duplicate key \"radius\""}));
+             "f.json: duplicate key \"radius\""},
+    BadScene{R"({"objects": [], "camera": {"type": "fisheye"}})",
+             "f.json: camera: type: expected \"orthographic\" or \"pinhole\", got \"fisheye\""},
+    BadScene{R"({"objects": [], "camera": {"type": "orthographic", "eye": [0, 0, 1]}})", "f.json: camera: unknown key \"eye\""},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 1], "distance": 1}})",
+             "f.json: camera: missing key \"look_at\""},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 1], "look_at": [0, 0, 0]}})",
+             "f.json: camera: missing key \"distance\""},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 1], "look_at": [0, 0], "distance": 1}})",
+             "f.json: camera: look_at: expected an array of 3 numbers, got 2 elements"},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 1], "look_at": [0, 0, 0], "distance": "far"}})",
+             "f.json: camera: distance: expected a number"},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 1], "look_at": [0, 0, 0], "distance": 1, "fov": 3}})",
+             "f.json: camera: unknown key \"fov\""},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [1, 2, 3], "look_at": [1, 2, 3], "distance": 1}})",
+             "f.json: camera: eye equals look_at"},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 5, 0], "look_at": [0, 0, 0], "distance": 1}})",
+             "f.json: camera: up is parallel to eye - look_at"},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 5], "look_at": [0, 0, 0], "distance": 0}})",
+             "f.json: camera: distance must be finite and > 0"},
+    BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 5], "look_at": [0, 0, 0], "distance": 1, "zoom": -1}})",
+             "f.json: camera: zoom must be finite and > 0"},
+    BadScene{R"({"objects": [], "camera": 3})", "f.json: camera: expected an object"}));
+
+std::vector<double> xyz(const lanecast::Vec3& v) { return {v.x, v.y, v.z}; }
+
+TEST(SceneFile, CameraDefaultsAndValues) {
+    const auto none = parse_scene(R"({"objects": []})", "f.json");
+    ASSERT_TRUE(none) << none.error();
+    EXPECT_EQ(none->camera.projection, lanecast::Projection::orthographic);
+    const auto ortho = parse_scene(R"({"objects": [], "camera": {"type": "orthographic"}})", "f.json");
+    ASSERT_TRUE(ortho) << ortho.error();
+    EXPECT_EQ(ortho->camera.projection, lanecast::Projection::orthographic);
+    const auto pin = parse_scene(
+        R"({"objects": [], "camera": {"type": "pinhole", "eye": [1, 2, 500], "look_at": [0, 0, -3], "distance": 250}})", "f.json");
+    ASSERT_TRUE(pin) << pin.error();
+    const lanecast::PinholeCamera& c = pin->camera.pinhole;
+    EXPECT_EQ(pin->camera.projection, lanecast::Projection::pinhole);
+    EXPECT_EQ(xyz(c.eye), (std::vector<double>{1, 2, 500}));
+    EXPECT_EQ(xyz(c.look_at), (std::vector<double>{0, 0, -3}));
+    EXPECT_EQ(xyz(c.up), (std::vector<double>{0, 1, 0}));  // defaults
+    EXPECT_EQ(c.distance, 250.0);
+    EXPECT_EQ(c.zoom, 1.0);
+    const auto all = parse_scene(R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 5], "look_at": [0, 0, 0],
+                                    "up": [1, 0, 0], "distance": 2, "zoom": 4}})", "f.json");
+    ASSERT_TRUE(all) << all.error();
+    EXPECT_EQ(xyz(all->camera.pinhole.up), (std::vector<double>{1, 0, 0}));
+    EXPECT_EQ(all->camera.pinhole.zoom, 4.0);
+}
 
 TEST(SceneFile, BuildErrorsNameTheFileAndTheObject) {
     const auto d = parse_scene(R"({"objects": [

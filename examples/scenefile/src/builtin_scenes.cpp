@@ -4,6 +4,7 @@
 #include "embedded_scenes.hpp"
 
 #include <array>
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 #include <utility>
@@ -17,6 +18,24 @@ struct RandomScene {
     std::size_t count;
 };
 constexpr std::array<RandomScene, 2> kRandomScenes{{{"random-1000", 1000}, {"random-100000", 100000}}};
+
+/// Built-in scenes seen through a pinhole camera (docs/design.md §13): another built-in's
+/// objects and view plane, with this camera. The eyes frame every sphere of the scene.
+struct PinholeScene {
+    const char* name;
+    const char* base;
+    PinholeCamera camera;
+};
+const std::array<PinholeScene, 2> kPinholeScenes{{
+    {"chapter3-opener-pinhole", "chapter3-opener", {{100, 80, 300}, {-10, -5, -100}, {0, 1, 0}, 370, 1}},
+    {"random-100000-pinhole", "random-100000", {{0, 0, 300}, {0, 0, -75}, {0, 1, 0}, 200, 1}},
+}};
+
+std::string text(const Vec3& v) {
+    char out[96];
+    std::snprintf(out, sizeof out, "(%g, %g, %g)", v.x, v.y, v.z);
+    return out;
+}
 
 bool is_file_name(const std::string& s) {
     std::error_code ec;
@@ -38,10 +57,21 @@ std::vector<std::string> builtin_scene_names() {
         names.push_back(d ? d->name : std::filesystem::path(e.file_name).stem().string());
     }
     for (const auto& r : kRandomScenes) names.emplace_back(r.name);
+    for (const auto& p : kPinholeScenes) names.emplace_back(p.name);
     return names;
 }
 
 Expected<SceneDescription> load_builtin(std::string_view name) {
+    for (const auto& p : kPinholeScenes) {
+        if (name != p.name) continue;
+        auto d = load_builtin(p.base);
+        if (!d) return d;
+        d.value().name = p.name;
+        d.value().source += "; pinhole camera, eye " + text(p.camera.eye) + ", look_at " + text(p.camera.look_at) +
+                            ", distance " + std::to_string(static_cast<int>(p.camera.distance));
+        d.value().camera = Camera{Projection::pinhole, p.camera};
+        return as_builtin(std::move(d));
+    }
     for (const auto& e : detail::embedded_scenes()) {
         auto d = parse_scene(e.json, e.file_name);
         if (!d || d->name == name) return as_builtin(std::move(d));

@@ -63,6 +63,27 @@ ViewPlane read_view_plane(const ObjectReader& r) {
     return vp;
 }
 
+/// "camera": {"type": "orthographic"} or {"type": "pinhole", eye, look_at, distance[, up, zoom]},
+/// validated with the kernel's check_camera (docs/design.md §13).
+Camera read_camera(const ObjectReader& r) {
+    const std::string type = r.text("type");
+    Camera c;
+    if (type == "orthographic") {
+        r.only_keys({"type"});
+        return c;
+    }
+    if (type != "pinhole") r.fail("type", "expected \"orthographic\" or \"pinhole\", got \"" + type + "\"");
+    r.only_keys({"type", "eye", "look_at", "up", "distance", "zoom"});
+    c.projection = Projection::pinhole;
+    c.pinhole.eye = r.vec3("eye");
+    c.pinhole.look_at = r.vec3("look_at");
+    if (r.has("up")) c.pinhole.up = r.vec3("up");
+    c.pinhole.distance = r.number("distance");
+    c.pinhole.zoom = r.number("zoom", c.pinhole.zoom);
+    if (const std::string err = check_camera(c); !err.empty()) throw FieldError{err};
+    return c;
+}
+
 void add_object(const ObjectReader& r, SceneBuilder& builder) {
     const std::string type = r.text("type");
     if (type == "sphere") {
@@ -78,12 +99,13 @@ void add_object(const ObjectReader& r, SceneBuilder& builder) {
 
 SceneDescription describe(const Json& root, const std::string& origin) {
     const ObjectReader top(root, "");
-    top.only_keys({"name", "source", "view_plane", "background", "epsilon", "objects"});
+    top.only_keys({"name", "source", "view_plane", "camera", "background", "epsilon", "objects"});
     SceneDescription d;
     d.origin = origin;
     d.name = top.text("name", origin == "<stdin>" ? "stdin" : std::filesystem::path(origin).stem().string());
     d.source = top.text("source", "");
     if (top.has("view_plane")) d.view = read_view_plane(ObjectReader(top.require("view_plane"), "view_plane"));
+    if (top.has("camera")) d.camera = read_camera(ObjectReader(top.require("camera"), "camera"));
     if (top.has("background")) d.builder.background(non_negative_color(top, "background"));
     const double epsilon = top.number("epsilon", 1e-6);
     if (!(std::isfinite(epsilon) && epsilon >= 0)) top.fail("epsilon", "must be >= 0");

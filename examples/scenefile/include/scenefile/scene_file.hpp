@@ -17,6 +17,7 @@ struct SceneDescription {
     std::string source;            ///< the "source" field, else empty
     std::string origin;            ///< what error messages name: the path, "<stdin>", or "built-in scene NAME"
     ViewPlane view;                ///< "view_plane" (defaults 200×200, s = 1, gamma 1, zw 100)
+    Camera camera;                 ///< "camera" (default orthographic)
     SceneBuilder builder;          ///< objects in file order (id = index), epsilon, background
     std::size_t object_count = 0;  ///< number of objects added to `builder`
 };
@@ -24,6 +25,9 @@ struct SceneDescription {
 /// Parses a scene from JSON text. Format (every key but "objects" optional):
 ///   name, source: strings; epsilon: number >= 0 (default 1e-6); background: [r,g,b] >= 0;
 ///   view_plane: {hres, vres: integers > 0; pixel_size, gamma: numbers > 0; zw: number};
+///   camera: {"type":"orthographic"} or {"type":"pinhole", eye:[x,y,z], look_at:[x,y,z],
+///            distance: number, up:[x,y,z] (default [0,1,0]), zoom: number (default 1)},
+///            refused as check_camera refuses it ("s.json: camera: eye equals look_at");
 ///   objects: array of {"type":"sphere", center:[x,y,z], radius, color:[r,g,b]} or
 ///            {"type":"plane", point:[x,y,z], normal:[x,y,z], color:[r,g,b]} — all four
 ///            keys of an object are required.
