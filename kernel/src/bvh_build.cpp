@@ -1,6 +1,9 @@
 // Binned-SAH construction of the 8-wide BVH (Wald 2007, "On fast Construction of SAH-based
 // Bounding Volume Hierarchies"): each node starts as one cluster of spheres and splits the
 // cluster of largest surface area by the best of 16 centroid bins until it has 8 children.
+// Primitives live in one array of records that the splits partition in place, so every pass
+// is sequential; each bin keeps its box and centroid bounds, so a split yields both children's
+// bounds without another pass.
 #include "bvh.hpp"
 
 #include <algorithm>
@@ -33,6 +36,13 @@ struct Box {
     }
 };
 
+/// One sphere as the builder moves it: box, centroid, index into the input.
+struct Prim {
+    Box box;
+    float c[3];
+    std::uint32_t index;
+};
+
 struct Cluster {
     std::uint32_t begin, end;
     Box box, centroids;
@@ -41,36 +51,29 @@ struct Cluster {
 
 class Builder {
 public:
-    Builder(const BvhInput& in, int leaf_max, Bvh& out, std::vector<std::uint32_t>& order)
-        : in_(in), leaf_max_(std::uint32_t(leaf_max)), out_(out), idx_(order) {
-        idx_.resize(in.n);
-        cen_.resize(3 * in.n);
+    Builder(const BvhInput& in, int leaf_max, Bvh& out) : leaf_max_(std::uint32_t(leaf_max)), out_(out), prims_(in.n) {
         for (std::uint32_t i = 0; i < in.n; ++i) {
-            idx_[i] = i;
-            cen_[3 * i] = 0.5f * (in.lo_x[i] + in.hi_x[i]);
-            cen_[3 * i + 1] = 0.5f * (in.lo_y[i] + in.hi_y[i]);
-            cen_[3 * i + 2] = 0.5f * (in.lo_z[i] + in.hi_z[i]);
+            Prim& p = prims_[i];
+            p.box.lo[0] = in.lo_x[i], p.box.lo[1] = in.lo_y[i], p.box.lo[2] = in.lo_z[i];
+            p.box.hi[0] = in.hi_x[i], p.box.hi[1] = in.hi_y[i], p.box.hi[2] = in.hi_z[i];
+            for (int a = 0; a < 3; ++a) p.c[a] = 0.5f * (p.box.lo[a] + p.box.hi[a]);
+            p.index = i;
         }
     }
 
-    void run() {
+    void run(std::vector<std::uint32_t>& order) {
         out_.nodes.clear();
-        out_.nodes.reserve(in_.n / 4 + 1);
+        out_.nodes.reserve(prims_.size() / 4 + 1);
         out_.leaves = 0, out_.depth = 0;
-        node(bounds(0, std::uint32_t(in_.n)), 1);
+        node(bounds(0, std::uint32_t(prims_.size())), 1);
+        order.resize(prims_.size());
+        for (std::size_t k = 0; k < prims_.size(); ++k) order[k] = prims_[k].index;
     }
 
 private:
-    Box prim(std::uint32_t i) const noexcept {
-        Box b;
-        b.lo[0] = in_.lo_x[i], b.lo[1] = in_.lo_y[i], b.lo[2] = in_.lo_z[i];
-        b.hi[0] = in_.hi_x[i], b.hi[1] = in_.hi_y[i], b.hi[2] = in_.hi_z[i];
-        return b;
-    }
-
     Cluster bounds(std::uint32_t begin, std::uint32_t end) const noexcept {
         Cluster c{begin, end, {}, {}};
-        for (std::uint32_t k = begin; k < end; ++k) c.box.grow(prim(idx_[k])), c.centroids.grow(&cen_[3 * idx_[k]]);
+        for (std::uint32_t k = begin; k < end; ++k) c.box.grow(prims_[k].box), c.centroids.grow(prims_[k].c);
         return c;
     }
 
@@ -81,15 +84,14 @@ private:
         for (int a = 1; a < 3; ++a)
             if (c.centroids.hi[a] - c.centroids.lo[a] > c.centroids.hi[axis] - c.centroids.lo[axis]) axis = a;
         const float lo = c.centroids.lo[axis], extent = c.centroids.hi[axis] - lo;
-        std::uint32_t mid = c.begin + c.size() / 2;
         if (extent > 0 && depth <= kSahDepth) {
             const float scale = float(kBins) / extent;
-            auto bin = [&](std::uint32_t i) { return std::min(kBins - 1, int((cen_[3 * i + axis] - lo) * scale)); };
-            Box boxes[kBins];
+            auto bin = [&](const Prim& p) { return std::min(kBins - 1, int((p.c[axis] - lo) * scale)); };
+            Box boxes[kBins], cents[kBins];
             std::uint32_t counts[kBins] = {};
             for (std::uint32_t k = c.begin; k < c.end; ++k) {
-                const int b = bin(idx_[k]);
-                boxes[b].grow(prim(idx_[k])), counts[b] += 1;
+                const int b = bin(prims_[k]);
+                boxes[b].grow(prims_[k].box), cents[b].grow(prims_[k].c), counts[b] += 1;
             }
             double right_area[kBins];
             Box acc;
@@ -104,11 +106,22 @@ private:
                 if (left > 0 && left < c.size() && cost < best) best = cost, best_bin = b;
             }
             if (best_bin > 0) {
-                auto* split_at = std::partition(idx_.data() + c.begin, idx_.data() + c.end,
-                                                [&](std::uint32_t i) { return bin(i) < best_bin; });
-                mid = std::uint32_t(split_at - idx_.data());
+                Cluster l{c.begin, c.begin, {}, {}}, r{0, c.end, {}, {}};
+                for (int b = 0; b < kBins; ++b) {
+                    Cluster& side = b < best_bin ? l : r;
+                    side.box.grow(boxes[b]), side.centroids.grow(cents[b]);
+                    if (b < best_bin) l.end += counts[b];
+                }
+                std::partition(prims_.begin() + c.begin, prims_.begin() + c.end,
+                               [&](const Prim& p) { return bin(p) < best_bin; });
+                r.begin = l.end;
+                return {l, r};
             }
         }
+        const std::uint32_t mid = c.begin + c.size() / 2;
+        if (extent > 0)  // deep: a true median on the axis keeps both halves spatially apart
+            std::nth_element(prims_.begin() + c.begin, prims_.begin() + mid, prims_.begin() + c.end,
+                             [axis](const Prim& a, const Prim& b) { return a.c[axis] < b.c[axis]; });
         return {bounds(c.begin, mid), bounds(mid, c.end)};
     }
 
@@ -152,18 +165,16 @@ private:
         return {rank, c.box.area()};
     }
 
-    const BvhInput& in_;
     std::uint32_t leaf_max_;
     Bvh& out_;
-    std::vector<std::uint32_t>& idx_;
-    std::vector<float> cen_;
+    std::vector<Prim> prims_;
 };
 
 }  // namespace
 
 void build_bvh(const BvhInput& in, int leaf_max, Bvh& out, std::vector<std::uint32_t>& order) {
-    Builder b(in, leaf_max, out, order);
-    b.run();
+    Builder b(in, leaf_max, out);
+    b.run(order);
 }
 
 }  // namespace lanecast::detail

@@ -129,6 +129,7 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
         impl->objects.push_back(rec);
     }
     impl->background = background_;
+    impl->palette.reserve(impl->objects.size() + 1);
     impl->palette.push_back(background_);
     for (const auto& rec : impl->objects) impl->palette.push_back(rec.is_sphere ? rec.sphere.color : rec.plane.color);
     impl->palette8 = detail::display_palette(impl->palette, 1.0, ToneMap::max_to_one);
