@@ -1,3 +1,8 @@
 # BVH against brute force, bit for bit, on every query path (docs/design.md §12).
 lanecast_add_test(bvh_test bvh_scenes.cpp bvh_equivalence_test.cpp)
 target_link_libraries(bvh_test PRIVATE lanecast_kernel_test_support)
+
+# 2^24 + 10 spheres in float: ids beyond float's integers. Heavy: not run under the sanitizers.
+add_executable(bvh_large_ids_test bvh_large_ids_test.cpp)
+target_link_libraries(bvh_large_ids_test PRIVATE lanecast::kernel GTest::gtest_main lanecast::warnings)
+gtest_discover_tests(bvh_large_ids_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS heavy TIMEOUT 600)
