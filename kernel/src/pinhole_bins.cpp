@@ -18,10 +18,10 @@ int floor_clamped(double x, int lo, int hi) noexcept {
 // The view-plane interval [lo, hi] of lines from the eye through a circle of radius R at
 // lateral offset p and depth z > R (camera coordinates, view plane at distance d): the lines
 // X/d = slope with |d·p − X·z| ≤ R·√(d² + X²), i.e. the roots of X²(z² − R²) − 2dpzX + d²(p² − R²).
-void projected_interval(double p, double z, double R, double d, double& lo, double& hi) noexcept {
-    const double den = z * z - R * R;
-    const double mid = d * p * z / den;
-    const double half = d * R * std::sqrt(p * p + den) / den;
+// `den` = z² − R² and `k` = d / den are shared by the u and v intervals.
+void projected_interval(double p, double z, double R, double den, double k, double& lo, double& hi) noexcept {
+    const double mid = k * p * z;
+    const double half = k * R * std::sqrt(p * p + den);
     lo = mid - half, hi = mid + half;
 }
 
@@ -31,9 +31,8 @@ void projected_interval(double p, double z, double R, double d, double& lo, doub
 // rounding of the rays (directions within a few u), of f, and of Δ = r² − |g|² (the packet
 // solve's Δ ≥ 0 implies the exact miss distance is below r + ~6u|f|); the columns and rows are
 // widened by a further pixel. Rows are kept as pixel rows for the kernel's per-vector test.
-TileRect sphere_rect(double fx, double fy, double fz, double r, double u, const Frame3& fr, const PinholeCamera& cam,
-                     const ViewPlane& vp) noexcept {
-    const double len = std::sqrt(fx * fx + fy * fy + fz * fz);
+TileRect sphere_rect(double fx, double fy, double fz, double len, double r, double u, const Frame3& fr,
+                     const PinholeCamera& cam, const ViewPlane& vp) noexcept {
     const double R = r + 32 * u * (len + r);
     // Centre relative to the eye: −f; camera coordinates (u, v, depth along −w).
     const double pu = -(fx * fr.u.x + fy * fr.u.y + fz * fr.u.z);
@@ -43,12 +42,14 @@ TileRect sphere_rect(double fx, double fy, double fz, double r, double u, const 
     if (z < -R) return none;
     int c0 = 0, c1 = vp.hres - 1, r0 = 0, r1 = vp.vres - 1;
     if (z > R) {
-        const double scale = vp.pixel_size / cam.zoom, hc = 0.5 * vp.hres - 0.5, vc = 0.5 * vp.vres - 0.5;
+        // Pixels per view-plane unit (z / s); its rounding is far inside the pixel of margin.
+        const double per = cam.zoom / vp.pixel_size, hc = 0.5 * vp.hres - 0.5, vc = 0.5 * vp.vres - 0.5;
+        const double den = z * z - R * R, k = cam.distance / den;
         double xlo, xhi, ylo, yhi;
-        projected_interval(pu, z, R, cam.distance, xlo, xhi);
-        projected_interval(pv, z, R, cam.distance, ylo, yhi);
-        c0 = floor_clamped(xlo / scale + hc, -1, vp.hres) - 1, c1 = floor_clamped(xhi / scale + hc, -1, vp.hres) + 2;
-        r0 = floor_clamped(ylo / scale + vc, -1, vp.vres) - 1, r1 = floor_clamped(yhi / scale + vc, -1, vp.vres) + 2;
+        projected_interval(pu, z, R, den, k, xlo, xhi);
+        projected_interval(pv, z, R, den, k, ylo, yhi);
+        c0 = floor_clamped(xlo * per + hc, -1, vp.hres) - 1, c1 = floor_clamped(xhi * per + hc, -1, vp.hres) + 2;
+        r0 = floor_clamped(ylo * per + vc, -1, vp.vres) - 1, r1 = floor_clamped(yhi * per + vc, -1, vp.vres) + 2;
         c0 = std::max(c0, 0), r0 = std::max(r0, 0), c1 = std::min(c1, vp.hres - 1), r1 = std::min(r1, vp.vres - 1);
         if (c0 > c1 || r0 > r1) return none;
     }
@@ -120,8 +121,9 @@ void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const Pinhol
     for (std::size_t i = 0; i < n; ++i) {
         const bool real = a.r2[i] > T(0);  // the padding sphere is never listed
         const double fx = w.fx[i], fy = w.fy[i], fz = w.fz[i], r = a.r[i];
-        w.rects[i] = real ? sphere_rect(fx, fy, fz, r, u, fr, cam, vp) : TileRect{0, -1, 0, -1, 0, -1};
-        w.key[i] = real ? root_floor(std::sqrt(fx * fx + fy * fy + fz * fz), r, u) : 0.0f;
+        const double len = std::sqrt(fx * fx + fy * fy + fz * fz);
+        w.rects[i] = real ? sphere_rect(fx, fy, fz, len, r, u, fr, cam, vp) : TileRect{0, -1, 0, -1, 0, -1};
+        w.key[i] = real ? root_floor(len, r, u) : 0.0f;
     }
     depth_order(w, n);
     PinholeTiled<T>& out = w.tiled;
