@@ -19,13 +19,13 @@ float above(double x) noexcept {
 }
 }  // namespace
 
-std::vector<std::uint32_t> build_scene_bvh(const std::vector<Scene::Impl::Object>& objects,
+std::vector<std::uint32_t> build_scene_bvh(const Scene::Impl& scene,
                                            const std::vector<std::uint32_t>& sphere_ids, int leaf_max, Bvh& out) {
     const std::size_t n = sphere_ids.size();
     std::vector<float> box(6 * n);
     out.extent = 0, out.min_radius = INFINITY;
     for (std::size_t k = 0; k < n; ++k) {
-        const SphereDesc& s = objects[sphere_ids[k]].sphere;
+        const SphereDesc& s = scene.sphere(sphere_ids[k]);
         const double c[3] = {s.center.x, s.center.y, s.center.z};
         // The float sphere's values, exactly, in double: float queries test those.
         const double rf = double(float(s.radius)), r = std::fmax(s.radius, rf);

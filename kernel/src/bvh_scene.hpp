@@ -14,7 +14,7 @@ inline constexpr std::size_t kBvhCrossover = 128;
 /// Builds `out` over the spheres `sphere_ids` (object ids, id order) with leaves of at most
 /// `leaf_max` spheres, and returns the same ids in leaf order (the order the SoA arrays take).
 /// Boxes bound the float and the double sphere alike, rounded outward to float.
-std::vector<std::uint32_t> build_scene_bvh(const std::vector<Scene::Impl::Object>& objects,
+std::vector<std::uint32_t> build_scene_bvh(const Scene::Impl& scene,
                                            const std::vector<std::uint32_t>& sphere_ids, int leaf_max, Bvh& out);
 
 }  // namespace lanecast::detail

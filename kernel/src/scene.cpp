@@ -6,15 +6,15 @@
 
 namespace lanecast {
 
-std::size_t Scene::size() const noexcept { return impl_->objects.size(); }
+std::size_t Scene::size() const noexcept { return impl_->size(); }
 std::size_t Scene::sphere_count() const noexcept { return impl_->spheres; }
 std::size_t Scene::plane_count() const noexcept { return impl_->planes; }
-bool Scene::is_sphere(int id) const noexcept { return impl_->objects[std::size_t(id)].is_sphere; }
-SphereDesc Scene::sphere(int id) const { return impl_->objects[std::size_t(id)].sphere; }
-PlaneDesc Scene::plane(int id) const { return impl_->objects[std::size_t(id)].plane; }
+bool Scene::is_sphere(int id) const noexcept { return impl_->is_sphere(std::size_t(id)); }
+SphereDesc Scene::sphere(int id) const { return impl_->sphere(std::size_t(id)); }
+PlaneDesc Scene::plane(int id) const { return impl_->plane(std::size_t(id)); }
 Color Scene::color(int id) const {
-    const auto& o = impl_->objects[std::size_t(id)];
-    return o.is_sphere ? o.sphere.color : o.plane.color;
+    const auto i = std::size_t(id);
+    return impl_->is_sphere(i) ? impl_->sphere(i).color : impl_->plane(i).color;
 }
 Color Scene::background() const noexcept { return impl_->background; }
 double Scene::epsilon() const noexcept { return impl_->epsilon; }
@@ -29,7 +29,7 @@ std::string Scene::describe() const {
     std::string precisions = m.has_float && m.has_double ? "float,double" : m.has_float ? "float" : "double";
     return std::string("isa=") + to_string(m.isa) +
            " quadratic=" + (m.quadratic == Quadratic::stable ? "stable" : "textbook") +
-           " objects=" + std::to_string(m.objects.size()) + " spheres=" + std::to_string(m.spheres) +
+           " objects=" + std::to_string(m.size()) + " spheres=" + std::to_string(m.spheres) +
            " planes=" + std::to_string(m.planes) + " kernel=" + kind + " precisions=" + precisions +
            (m.accel == Accel::bvh ? " accel=bvh8 nodes=" + std::to_string(m.bvh.nodes.size()) +
                                         " leaves=" + std::to_string(m.bvh.leaves) + " depth=" + std::to_string(m.bvh.depth)
@@ -53,7 +53,7 @@ std::size_t soa_bytes(const detail::SoaArrays<T>& a) noexcept {
 
 std::size_t Scene::memory_bytes() const noexcept {
     const Impl& m = *impl_;
-    return sizeof(Impl) + bytes(m.bvh.nodes) + bytes(m.objects) + bytes(m.palette) + bytes(m.palette8) + soa_bytes(m.f32) + soa_bytes(m.f64);
+    return sizeof(Impl) + bytes(m.bvh.nodes) + bytes(m.slot) + bytes(m.sphere_desc) + bytes(m.plane_desc) + bytes(m.palette) + bytes(m.palette8) + soa_bytes(m.f32) + soa_bytes(m.f64);
 }
 
 namespace {
@@ -73,14 +73,15 @@ void fill_geometry(const Scene::Impl& m, const Packet& p, const HitPacket<T>& h,
         else dx = p.dx, dy = p.dy, dz = p.dz;
         const T t = h.t[l];
         g.px[l] = p.ox[l] + t * dx, g.py[l] = p.oy[l] + t * dy, g.pz[l] = p.oz[l] + t * dz;
-        const auto& o = m.objects[std::size_t(id)];
-        if (o.is_sphere) {
-            const T inv_r = T(1) / T(o.sphere.radius);
-            g.nx[l] = (g.px[l] - T(o.sphere.center.x)) * inv_r;
-            g.ny[l] = (g.py[l] - T(o.sphere.center.y)) * inv_r;
-            g.nz[l] = (g.pz[l] - T(o.sphere.center.z)) * inv_r;
+        if (m.is_sphere(std::size_t(id))) {
+            const SphereDesc& s = m.sphere(std::size_t(id));
+            const T inv_r = T(1) / T(s.radius);
+            g.nx[l] = (g.px[l] - T(s.center.x)) * inv_r;
+            g.ny[l] = (g.py[l] - T(s.center.y)) * inv_r;
+            g.nz[l] = (g.pz[l] - T(s.center.z)) * inv_r;
         } else {
-            g.nx[l] = T(o.plane.normal.x), g.ny[l] = T(o.plane.normal.y), g.nz[l] = T(o.plane.normal.z);
+            const PlaneDesc& p = m.plane(std::size_t(id));
+            g.nx[l] = T(p.normal.x), g.ny[l] = T(p.normal.y), g.nz[l] = T(p.normal.z);
         }
     }
 }

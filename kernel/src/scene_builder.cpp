@@ -66,19 +66,19 @@ constexpr std::size_t kSpherePad = 17;
 // The SoA arrays of one precision; spheres in the order `spheres` lists their ids (id order,
 // or the BVH's leaf order), planes in id order.
 template <class T>
-void fill(detail::SoaArrays<T>& a, const std::vector<Scene::Impl::Object>& objects,
+void fill(detail::SoaArrays<T>& a, const Scene::Impl& m,
           const std::vector<std::uint32_t>& spheres, const std::vector<std::uint32_t>& planes, T epsilon) {
     const T inf = std::numeric_limits<T>::infinity();
     for (auto* v : {&a.cx, &a.cy, &a.cz, &a.r, &a.r2, &a.sid}) v->reserve(spheres.size() + kSpherePad);
     for (auto* v : {&a.px, &a.py, &a.pz, &a.nx, &a.ny, &a.nz, &a.pid}) v->reserve(planes.size() + 1);
     for (const std::uint32_t id : spheres) {
-        const SphereDesc& sd = objects[id].sphere;
+        const SphereDesc& sd = m.sphere(id);
         const T r = T(sd.radius);
         a.cx.push_back(T(sd.center.x)), a.cy.push_back(T(sd.center.y)), a.cz.push_back(T(sd.center.z));
         a.r.push_back(r), a.r2.push_back(r * r), a.sid.push_back(detail::encode_id<T>(id));
     }
     for (const std::uint32_t id : planes) {
-        const PlaneDesc& pd = objects[id].plane;
+        const PlaneDesc& pd = m.plane(id);
         a.px.push_back(T(pd.point.x)), a.py.push_back(T(pd.point.y)), a.pz.push_back(T(pd.point.z));
         a.nx.push_back(T(pd.normal.x)), a.ny.push_back(T(pd.normal.y)), a.nz.push_back(T(pd.normal.z));
         a.pid.push_back(detail::encode_id<T>(id));
@@ -112,26 +112,34 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
     if (!isa) return Expected<Scene>::failure(isa.error());
 
     auto impl = std::make_shared<Scene::Impl>();
-    impl->objects.reserve(objects_.size());
+    const std::size_t n_planes = std::size_t(std::count_if(objects_.begin(), objects_.end(), [](const Object& o) { return !o.is_sphere; }));
+    impl->slot.reserve(objects_.size());
+    impl->sphere_desc.reserve(objects_.size() - n_planes);
+    impl->plane_desc.reserve(n_planes);
     for (std::size_t id = 0; id < objects_.size(); ++id) {
         const Object& o = objects_[id];
         const std::string err = o.is_sphere ? check(id, o.sphere, want_float) : check(id, o.plane, want_float);
         if (!err.empty()) return Expected<Scene>::failure(err);
-        Scene::Impl::Object rec{o.is_sphere, o.sphere, o.plane};
-        if (!o.is_sphere) {
+        if (o.is_sphere) {
+            impl->slot.push_back(std::uint32_t(impl->sphere_desc.size()));
+            impl->sphere_desc.push_back(o.sphere);
+        } else {
             // Scale by the largest component first so that |n|² cannot overflow or underflow.
-            const double m = max_abs(o.plane.normal);
-            const Vec3 n{o.plane.normal.x / m, o.plane.normal.y / m, o.plane.normal.z / m};
+            PlaneDesc p = o.plane;
+            const double m = max_abs(p.normal);
+            const Vec3 n{p.normal.x / m, p.normal.y / m, p.normal.z / m};
             const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-            rec.plane.normal = {n.x / len, n.y / len, n.z / len};
+            p.normal = {n.x / len, n.y / len, n.z / len};
+            impl->slot.push_back(std::uint32_t(impl->plane_desc.size()) | 0x80000000u);
+            impl->plane_desc.push_back(p);
         }
-        (o.is_sphere ? impl->spheres : impl->planes) += 1;
-        impl->objects.push_back(rec);
     }
+    impl->spheres = impl->sphere_desc.size(), impl->planes = impl->plane_desc.size();
     impl->background = background_;
-    impl->palette.reserve(impl->objects.size() + 1);
+    impl->palette.reserve(impl->size() + 1);
     impl->palette.push_back(background_);
-    for (const auto& rec : impl->objects) impl->palette.push_back(rec.is_sphere ? rec.sphere.color : rec.plane.color);
+    for (std::size_t id = 0; id < impl->size(); ++id)
+        impl->palette.push_back(impl->is_sphere(id) ? impl->sphere(id).color : impl->plane(id).color);
     impl->palette8 = detail::display_palette(impl->palette, 1.0, ToneMap::max_to_one);
     impl->epsilon = epsilon_;
     impl->quadratic = quadratic_;
@@ -143,14 +151,14 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
     impl->kernels = detail::kernels_for_isa(impl->isa);
     std::vector<std::uint32_t> spheres, planes;
     spheres.reserve(impl->spheres), planes.reserve(impl->planes);
-    for (std::size_t id = 0; id < impl->objects.size(); ++id) (impl->objects[id].is_sphere ? spheres : planes).push_back(std::uint32_t(id));
+    for (std::size_t id = 0; id < impl->size(); ++id) (impl->is_sphere(id) ? spheres : planes).push_back(std::uint32_t(id));
     const bool bvh = accel_ == Accel::bvh || (accel_ == Accel::automatic && impl->spheres >= detail::kBvhCrossover);
     if (bvh && !spheres.empty()) {
-        spheres = detail::build_scene_bvh(impl->objects, spheres, impl->kernels.f32.lanes, impl->bvh);
+        spheres = detail::build_scene_bvh(*impl, spheres, impl->kernels.f32.lanes, impl->bvh);
         impl->accel = Accel::bvh;
     }
-    if (impl->has_float) fill(impl->f32, impl->objects, spheres, planes, float(epsilon_));
-    if (impl->has_double) fill(impl->f64, impl->objects, spheres, planes, epsilon_);
+    if (impl->has_float) fill(impl->f32, *impl, spheres, planes, float(epsilon_));
+    if (impl->has_double) fill(impl->f64, *impl, spheres, planes, epsilon_);
     if (impl->accel == Accel::bvh) impl->f32.view.bvh = impl->f64.view.bvh = &impl->bvh;
     return Scene(std::move(impl));
 }

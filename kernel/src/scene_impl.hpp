@@ -22,12 +22,15 @@ struct SoaArrays {
 }  // namespace detail
 
 struct Scene::Impl {
-    struct Object {
-        bool is_sphere;
-        SphereDesc sphere;  ///< valid when is_sphere
-        PlaneDesc plane;    ///< valid otherwise; normal normalized
-    };
-    std::vector<Object> objects;  ///< id order
+    /// Object id → kind and index, 4 bytes per object: bit 31 set = plane, the low bits index
+    /// sphere_desc or plane_desc (each kind in id order).
+    std::vector<std::uint32_t> slot;
+    std::vector<SphereDesc> sphere_desc;
+    std::vector<PlaneDesc> plane_desc;  ///< normals normalized
+    [[nodiscard]] std::size_t size() const noexcept { return slot.size(); }
+    [[nodiscard]] bool is_sphere(std::size_t id) const noexcept { return (slot[id] >> 31) == 0; }
+    [[nodiscard]] const SphereDesc& sphere(std::size_t id) const noexcept { return sphere_desc[slot[id] & 0x7FFFFFFFu]; }
+    [[nodiscard]] const PlaneDesc& plane(std::size_t id) const noexcept { return plane_desc[slot[id] & 0x7FFFFFFFu]; }
     std::vector<Color> palette;   ///< [0] background, [id + 1] object id's colour
     /// The palette's display bytes for gamma 1 and max-to-one (4 per entry, the 4th padding):
     /// the common display, mapped once per scene rather than once per render.

@@ -25,17 +25,18 @@ Color id_color(int id) {
 
 // Unit outward normal at the hit of pixel (r, c), mapped from [−1, 1] to [0, 1].
 Color normal_color(const Scene::Impl& m, const ViewPlane& vp, const Camera& cam, int r, int c, int id, double t) {
-    const auto& o = m.objects[std::size_t(id)];
     double nx, ny, nz;
-    if (o.is_sphere) {
+    if (m.is_sphere(std::size_t(id))) {
+        const SphereDesc& s = m.sphere(std::size_t(id));
         // The hit point o + t d of the pixel's ray (orthographic: d = (0, 0, −1)).
         Ray<double> ray{vp.pixel_size * (c - 0.5 * vp.hres + 0.5), vp.pixel_size * (r - 0.5 * vp.vres + 0.5), vp.zw, 0, 0, -1};
         if (cam.projection == Projection::pinhole) ray = pinhole_ray<double>(cam.pinhole, vp, r, c);
-        nx = (ray.ox + t * ray.dx - o.sphere.center.x) / o.sphere.radius;
-        ny = (ray.oy + t * ray.dy - o.sphere.center.y) / o.sphere.radius;
-        nz = (ray.oz + t * ray.dz - o.sphere.center.z) / o.sphere.radius;
+        nx = (ray.ox + t * ray.dx - s.center.x) / s.radius;
+        ny = (ray.oy + t * ray.dy - s.center.y) / s.radius;
+        nz = (ray.oz + t * ray.dz - s.center.z) / s.radius;
     } else {
-        nx = o.plane.normal.x, ny = o.plane.normal.y, nz = o.plane.normal.z;
+        const PlaneDesc& p = m.plane(std::size_t(id));
+        nx = p.normal.x, ny = p.normal.y, nz = p.normal.z;
     }
     auto map = [](double v) { return float(std::clamp(0.5 * (v + 1), 0.0, 1.0)); };
     return {map(nx), map(ny), map(nz)};
