@@ -90,6 +90,24 @@ TEST(RayLines, ErrorsCountLinesFromTheTextStartAndKeepEarlierRows) {
     EXPECT_EQ(bad->message, "field 8: not a number: \"x8\"");
 }
 
+/// The plain-decimal fast path and std::from_chars give the same double for every form:
+/// few and many digits, 17 significant digits, exponents, more than 19 digits, leading zeros.
+TEST(RayLines, EveryNumberFormParsesExactly) {
+    const std::uint64_t seed = 99;
+    SplitMix64 rng(seed);
+    const char* formats[] = {"%.0f", "%.3f", "%.7f", "%.17g", "%.9g", "%g", "%.25f", "%.22f", "%.30e", "%.2e"};
+    for (int i = 0; i < 20000; ++i) {
+        const double v = std::ldexp(rng.uniform(-1.0, 1.0), int(rng.next() % 80) - 40);
+        const char* format = formats[rng.next() % (sizeof formats / sizeof *formats)];
+        char field[96];
+        std::snprintf(field, sizeof field, format, v);
+        const std::string line = std::string(field) + ",0,0,0,0,1\n";
+        std::vector<double> rows;
+        ASSERT_FALSE(parse_ray_lines(line, 6, rows)) << field;
+        ASSERT_EQ(rows[0], std::strtod(field, nullptr)) << "seed " << seed << " draw " << i << " field " << field;
+    }
+}
+
 TEST(RaysCsv, MissingFileIsNamed) {
     const auto rays = load_rays_csv("/nonexistent-dir/rays.csv");
     ASSERT_FALSE(rays);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <system_error>
 
 namespace lanecast::scenefile {
@@ -26,14 +27,43 @@ std::errc parse_field(std::string_view field, double& out) {
     return ptr == end ? std::errc() : std::errc::invalid_argument;
 }
 
+/// 10^0 … 10^22: exact doubles (5^22 < 2^53), the largest exact power of ten.
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/// The common plain decimal ("-73.38406"): at most 19 digits, no exponent, mantissa m <= 2^53
+/// and at most 22 fraction digits. Then m and 10^k are exact doubles and m / 10^k is one
+/// correctly rounded division: the same double as std::from_chars (Clinger's fast path,
+/// "How to read floating point numbers accurately", PLDI 1990). Anything else returns null
+/// and is left to from_chars.
+const char* parse_plain_decimal(const char* p, const char* end, double& out) {
+    const bool negative = p < end && *p == '-';
+    p += negative ? 1 : 0;
+    std::uint64_t m = 0;
+    int digits = 0, fraction = 0;
+    for (; p < end && *p >= '0' && *p <= '9'; ++p, ++digits) m = m * 10 + std::uint64_t(*p - '0');
+    if (p < end && *p == '.') {
+        for (++p; p < end && *p >= '0' && *p <= '9'; ++p, ++digits, ++fraction) m = m * 10 + std::uint64_t(*p - '0');
+    }
+    if (digits == 0 || digits > 19 || fraction > 22 || m > (std::uint64_t(1) << 53)) return nullptr;
+    if (p < end && (*p == 'e' || *p == 'E' || *p == 'x' || *p == 'X')) return nullptr;
+    const double v = static_cast<double>(m) / kPow10[fraction];
+    out = negative ? -v : v;
+    return p;
+}
+
 /// Fast path: `columns` fields into `out`; false at the first problem of any kind.
 bool parse_line_fast(const char* p, const char* end, std::size_t columns, double* out) {
     for (std::size_t f = 0; f < columns; ++f) {
         while (p < end && is_blank(*p)) ++p;
         if (p + 1 < end && *p == '+' && p[1] != '-') ++p;
-        const auto [q, ec] = std::from_chars(p, end, out[f]);
-        if (ec != std::errc()) return false;
-        p = q;
+        if (const char* q = parse_plain_decimal(p, end, out[f])) {
+            p = q;
+        } else {
+            const auto [r, ec] = std::from_chars(p, end, out[f]);
+            if (ec != std::errc()) return false;
+            p = r;
+        }
         while (p < end && is_blank(*p)) ++p;
         if (f + 1 < columns) {
             if (p == end || *p != ',') return false;
