@@ -1,5 +1,5 @@
 // scale/<n>/<pinhole|incoherent>/<packet|stream>/<engine>/<precision>, occluded/<n>/<packet|stream>/
-// <engine>/float and build/<n>/<kernel|embree> (docs/design.md §9, §12). Engines: kernel (the BVH
+// <engine>/float, crossover/<n>/... and build/<n>/<kernel|embree> (docs/design.md §9, §12). Engines: kernel (the BVH
 // the scene builds), kernel_bruteforce (Accel::none; on n >= 10^5 a 1/16 subset of the rays, so
 // that a pass stays short — rays/s is per ray either way), embree. Every row is checked before
 // timing: the BVH against brute force bit for bit, Embree against the kernel within float's
@@ -22,6 +22,8 @@ namespace lanecast::bench {
 
 namespace {
 
+// `bvh` is built with Accel::bvh, which is what Accel::automatic builds at every n of the scale
+// rows; the crossover rows time it below the crossover too.
 struct Fixture {
     std::vector<SphereDesc> spheres;
     std::unique_ptr<Scene> bvh, brute;
@@ -34,7 +36,7 @@ Fixture& fixture(std::size_t n) {
     Fixture& f = cache[n];
     if (f.spheres.empty()) {
         f.spheres = scale_spheres(n);
-        f.bvh = std::make_unique<Scene>(*scale_builder(f.spheres, Accel::automatic).build());
+        f.bvh = std::make_unique<Scene>(*scale_builder(f.spheres, Accel::bvh).build());
         f.brute = std::make_unique<Scene>(*scale_builder(f.spheres, Accel::none).build());
         if (embree_available()) f.embree = make_embree_spheres(f.spheres, float(f.bvh->epsilon()));
     }
@@ -229,6 +231,14 @@ void register_scale_benchmarks() {
         if (embree_available()) {
             packet_row<float>("scale/" + s + "/pinhole/packet/embree/float", n, "embree");
             stream_row<float>("scale/" + s + "/incoherent/stream/embree/float", n, "embree");
+        }
+    }
+    // crossover/<n>/...: the BVH against brute force on small scenes (where Accel::automatic switches).
+    for (const std::size_t n : {16, 32, 64, 128, 256, 512}) {
+        const std::string c = "crossover/" + std::to_string(n);
+        for (const auto& e : {std::string("kernel"), std::string("kernel_bruteforce")}) {
+            packet_row<float>(c + "/pinhole/packet/" + e + "/float", n, e);
+            stream_row<float>(c + "/incoherent/stream/" + e + "/float", n, e);
         }
     }
     for (const std::size_t n : {std::size_t(1000), std::size_t(10000), std::size_t(100000), std::size_t(1000000), std::size_t(4000000)}) {

@@ -8,8 +8,9 @@
 namespace lanecast::detail {
 
 /// Scenes with at least this many spheres get a BVH under Accel::automatic: below it the
-/// brute-force loop is faster (measured, README "Performance").
-inline constexpr std::size_t kBvhCrossover = 128;
+/// brute-force loop is faster (measured: crossover/<n>/... in lanecast_bench, README
+/// "Performance": packets of pinhole rays break even at 512 spheres, incoherent streams near 1000).
+inline constexpr std::size_t kBvhCrossover = 768;
 
 /// Builds `out` over the spheres `sphere_ids` (object ids, id order) with leaves of at most
 /// `leaf_max` spheres, and returns the same ids in leaf order (the order the SoA arrays take).

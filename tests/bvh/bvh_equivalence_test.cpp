@@ -141,10 +141,11 @@ TYPED_TEST(BvhEquivalence, DuplicatesTieToLowerId) {
     });
 }
 
-// Just below and just above the crossover: the automatic choice flips, the answers do not.
+// Just below and just above the crossover (768 spheres, kernel/src/bvh_scene.hpp): the automatic
+// choice flips, the answers do not.
 TYPED_TEST(BvhEquivalence, AroundTheCrossover) {
     using T = TypeParam;
-    for (const int n : {100, 127, 128, 129, 300}) {
+    for (const int n : {700, 767, 768, 769, 900}) {
         Rng rng(test_seed() ^ std::uint64_t(n));
         const auto objects = bvh_objects(rng, n, 1);
         const Config c{lanecast::supported_isas().back(), lanecast::Quadratic::stable};
@@ -152,7 +153,7 @@ TYPED_TEST(BvhEquivalence, AroundTheCrossover) {
         auto brute = builder_for(objects, c).accel(lanecast::Accel::none).build();
         ASSERT_TRUE(automatic && brute);
         const std::size_t spheres = automatic->sphere_count();
-        EXPECT_EQ(automatic->accel(), spheres >= 128 ? lanecast::Accel::bvh : lanecast::Accel::none) << automatic->describe();
+        EXPECT_EQ(automatic->accel(), spheres >= 768 ? lanecast::Accel::bvh : lanecast::Accel::none) << automatic->describe();
         std::vector<lanecast::Ray<T>> rays;
         for (int i = 0; i < 1024; ++i) rays.push_back(to_real<T>(bvh_ray(rng, objects)));
         compare_all<T>(ScenePair{*brute, *automatic}, rays, rng, "crossover n " + std::to_string(n));
