@@ -30,6 +30,12 @@ add_executable(lanecast_bench
   ${lanecast_bench_embree})
 target_link_libraries(lanecast_bench PRIVATE
   lanecast::kernel lanecast::scalar_ref lanecast::scenefile benchmark::benchmark lanecast::warnings)
+# The suites' accuracy bounds (one header shared with tests/kernel).
+target_include_directories(lanecast_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/bounds)
+find_package(OpenMP)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(lanecast_bench PRIVATE OpenMP::OpenMP_CXX)  # the reference renders' pixels
+endif()
 if(embree_FOUND)
   target_link_libraries(lanecast_bench PRIVATE embree)
 endif()

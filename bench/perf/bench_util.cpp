@@ -1,5 +1,6 @@
 #include "bench_util.hpp"
 
+#include <cstdio>
 #include <map>
 
 namespace lanecast::bench {
@@ -14,12 +15,24 @@ void set_rate_counters(benchmark::State& state, double rays_per_iter, double tes
         state.counters["limit_fraction"] = benchmark::Counter(iters * tests_per_iter / bound, benchmark::Counter::kIsRate);
 }
 
+namespace {
+int failures = 0;
+}  // namespace
+
 const std::string& check_once(const std::string& key, const std::function<std::string()>& check) {
     static std::map<std::string, std::string> results;
     auto it = results.find(key);
-    if (it == results.end()) it = results.emplace(key, check()).first;
+    if (it == results.end()) {
+        it = results.emplace(key, check()).first;
+        if (!it->second.empty()) {
+            ++failures;
+            std::fprintf(stderr, "lanecast_bench: check failed: %s: %s\n", key.c_str(), it->second.c_str());
+        }
+    }
     return it->second;
 }
+
+int failed_checks() noexcept { return failures; }
 
 bool skip_on_error(benchmark::State& state, const std::string& message) {
     if (message.empty()) return false;

@@ -23,8 +23,12 @@ void set_rate_counters(benchmark::State& state, double rays_per_iter, double tes
                        double bound = 0);
 
 /// Runs `check` the first time `key` is seen and remembers its message (empty = passed), so
-/// the check runs once per benchmark however often Google Benchmark calls it.
+/// the check runs once per benchmark however often Google Benchmark calls it. A failure is
+/// printed to stderr at once ("lanecast_bench: check failed: <key>: <message>") and counted.
 [[nodiscard]] const std::string& check_once(const std::string& key, const std::function<std::string()>& check);
+
+/// How many checks have failed so far (main's exit status is 1 if any did).
+[[nodiscard]] int failed_checks() noexcept;
 
 /// If `message` is not empty, reports it with SkipWithError and returns true.
 [[nodiscard]] bool skip_on_error(benchmark::State& state, const std::string& message);

@@ -71,7 +71,8 @@ template <class T>
 void register_kernel_intersect(const std::string& name, const std::string& workload_name, RayKind kind) {
     add(name, [=](benchmark::State& st) {
         const Workload& w = workload(workload_name);
-        const Tolerance& tol = sizeof(T) == sizeof(float) ? kFloatTolerance : kDoubleTolerance;
+        const Tolerance tol =
+            kernel_tolerance(sizeof(T) == sizeof(float) ? Precision::f32 : Precision::f64, w.scene->scene.quadratic());
         run_intersect<T>(
             st, name, w, kind, true, [&](std::vector<HitPacket<T>>& h) { return kernel_run<T>(w, kind, h); },
             [&](const std::vector<HitPacket<T>>& h) { return check_hits(w, kind, h, tol); });
@@ -108,7 +109,7 @@ void register_embree_intersect(const std::string& name, const std::string& workl
             return true;
         };
         run_intersect<float>(st, name, w, kind, false, run,
-                             [&](const std::vector<HitPacket<float>>& h) { return check_hits(w, kind, h, kFloatTolerance); });
+                             [&](const std::vector<HitPacket<float>>& h) { return check_hits(w, kind, h, Tolerance::embree()); });
     })->Unit(benchmark::kMicrosecond);
 }
 
@@ -121,17 +122,17 @@ void register_nan_lanes(const std::string& name, const std::string& workload_nam
             return kind == RayKind::general ? kernel_pass<float>(w.scene->scene, general, h)
                                             : kernel_pass<float>(w.scene->scene, coherent, h);
         };
+        // NaN lanes must be misses (id −1, t = +inf); every other lane is checked against the
+        // reference like the NaN-free rows.
         const auto check = [&](const std::vector<HitPacket<float>>& h) -> std::string {
-            std::vector<HitPacket<float>> valid(h.size());
-            if (!kernel_run<float>(w, kind, valid)) return "intersect failed";
             for (std::size_t k = 0; k < h.size(); ++k)
-                for (int l = 0; l < 8; ++l) {
-                    const bool ok = is_nan_lane(l, nan_lanes)
-                                        ? h[k].id[l] == -1
-                                        : h[k].id[l] == valid[k].id[l] && h[k].t[l] == valid[k].t[l];
-                    if (!ok) return "packet " + std::to_string(k) + " lane " + std::to_string(l) + ": wrong hit";
-                }
-            return {};
+                for (int l = 0; l < 8; ++l)
+                    if (is_nan_lane(l, nan_lanes) &&
+                        (h[k].id[l] != -1 || h[k].t[l] != std::numeric_limits<float>::infinity()))
+                        return "packet " + std::to_string(k) + " lane " + std::to_string(l) + ": NaN lane is not a miss";
+            unsigned nan_mask = 0;
+            for (int l = 0; l < 8; ++l) nan_mask |= unsigned(is_nan_lane(l, nan_lanes)) << l;
+            return check_hits(w, kind, h, kernel_tolerance(Precision::f32, w.scene->scene.quadratic()), nan_mask);
         };
         run_intersect<float>(st, name, w, kind, true, run, check);
     })->Unit(benchmark::kMicrosecond);

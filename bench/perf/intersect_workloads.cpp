@@ -134,13 +134,11 @@ const Workload& workload(const std::string& name) {
     return *slot;
 }
 
-std::size_t Workload::check_stride() const { return std::size_t(std::ceil(std::max(1.0, tests() / 1e8))); }
-
 const std::vector<RefHit>& Workload::reference(RayKind kind) const {
     std::vector<RefHit>& r = ref[kind == RayKind::general ? 0 : 1];
     const auto& packets = rays(kind);
     if (r.empty())
-        for (std::size_t i = 0; i < 8 * packets.size(); i += check_stride())
+        for (std::size_t i = 0; i < 8 * packets.size(); ++i)
             r.push_back(reference_hit(*scene->world, lane_ray(packets[i / 8], int(i % 8))));
     return r;
 }
@@ -150,24 +148,28 @@ scalar_ref::Ray<double> lane_ray(const RayPacket<double>& p, int l) {
 }
 
 template <class T>
-std::string check_hits(const Workload& w, RayKind kind, const std::vector<HitPacket<T>>& hits, const Tolerance& tol) {
+std::string check_hits(const Workload& w, RayKind kind, const std::vector<HitPacket<T>>& hits, const Tolerance& tol,
+                       unsigned skip_lanes) {
     const auto& rays = w.rays(kind);
     const auto& ref = w.reference(kind);
     std::string first;
     std::size_t failures = 0;
-    for (std::size_t j = 0; j < ref.size(); ++j) {
-        const std::size_t i = j * w.check_stride(), k = i / 8;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+        const std::size_t k = i / 8;
         const int l = int(i % 8);
+        if ((skip_lanes >> l) & 1u) continue;
         const std::string why =
-            check_hit(*w.scene->world, lane_ray(rays[k], l), ref[j], hits[k].id[l], double(hits[k].t[l]), tol);
+            check_hit(*w.scene->world, lane_ray(rays[k], l), ref[i], hits[k].id[l], double(hits[k].t[l]), tol);
         if (!why.empty() && failures++ == 0)
             first = "ray " + std::to_string(i) + " (packet " + std::to_string(k) + ", lane " + std::to_string(l) + "): " + why;
     }
     if (failures == 0) return {};
-    return first + " (" + std::to_string(failures) + " of " + std::to_string(ref.size()) + " checked rays fail)";
+    return first + " (" + std::to_string(failures) + " of " + std::to_string(ref.size()) + " rays fail)";
 }
 
-template std::string check_hits(const Workload&, RayKind, const std::vector<HitPacket<float>>&, const Tolerance&);
-template std::string check_hits(const Workload&, RayKind, const std::vector<HitPacket<double>>&, const Tolerance&);
+template std::string check_hits(const Workload&, RayKind, const std::vector<HitPacket<float>>&, const Tolerance&,
+                                  unsigned);
+template std::string check_hits(const Workload&, RayKind, const std::vector<HitPacket<double>>&, const Tolerance&,
+                                  unsigned);
 
 }  // namespace lanecast::bench

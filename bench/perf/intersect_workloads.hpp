@@ -45,10 +45,8 @@ struct Workload {
     [[nodiscard]] const std::vector<RayPacket<double>>& rays(RayKind kind) const {
         return kind == RayKind::general ? d.general : d.coherent_full;
     }
-    /// Checks look at every check_stride()-th ray (ray i = packet i / 8, lane i % 8), so that
-    /// the reference costs at most ~1e8 ray–object tests (~1 s) per kind.
-    [[nodiscard]] std::size_t check_stride() const;
-    /// The reference's answers; entry j is ray j · check_stride().
+    /// The reference's answers for every ray; entry i is packet i / 8, lane i % 8 (~4 s per
+    /// kind at 100000 spheres, once per workload).
     [[nodiscard]] const std::vector<RefHit>& reference(RayKind kind) const;
     /// Ray–object tests per pass over one kind's rays.
     [[nodiscard]] double tests() const { return 8.0 * kWorkloadPackets * double(scene->scene.size()); }
@@ -61,10 +59,11 @@ struct Workload {
 /// Lane `l` of `p` as a reference ray.
 [[nodiscard]] scalar_ref::Ray<double> lane_ray(const RayPacket<double>& p, int l);
 
-/// Empty if every checked lane of `hits` passes check_hit against the reference for `kind`, else the
-/// first failure and the number of failing rays.
+/// Empty if every lane of `hits` passes check_hit against the reference for `kind`, else the
+/// first failure and the number of failing rays. Lanes in `skip_lanes` (bit l = lane l of every
+/// packet) are not compared: the caller checks them (NaN lanes).
 template <class T>
 [[nodiscard]] std::string check_hits(const Workload& w, RayKind kind, const std::vector<HitPacket<T>>& hits,
-                                     const Tolerance& tol);
+                                     const Tolerance& tol, unsigned skip_lanes = 0);
 
 }  // namespace lanecast::bench

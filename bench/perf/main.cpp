@@ -1,6 +1,8 @@
 // lanecast_bench: the kernel against the scalar reference and Embree 3 (DESIGN.md §9).
 // Every engine is registered with the same workloads, so each speed-up is a ratio within one run;
-// every engine's answers are checked against the reference once, before it is timed.
+// every engine's answers are checked against the reference once, before it is timed, and any
+// failed check makes the program exit with status 1 (after the remaining benchmarks ran).
+#include "bench_util.hpp"
 #include "benchmarks.hpp"
 #include "embree_engine.hpp"
 
@@ -32,5 +34,9 @@ int main(int argc, char** argv) {
     lanecast::bench::register_scale_benchmarks();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
+    if (const int failed = lanecast::bench::failed_checks(); failed > 0) {
+        std::fprintf(stderr, "lanecast_bench: %d reference check(s) failed\n", failed);
+        return 1;
+    }
     return 0;
 }

@@ -1,8 +1,10 @@
 #pragma once
 /// \file reference_check.hpp
-/// Is an engine's hit an acceptable answer, given the double scalar reference's? (DESIGN.md §7)
-/// Ids must agree except inside the ambiguity bands (near-tangent rays, near-equal t of two
-/// objects, rays nearly parallel to a plane); where ids agree, t must agree within a bound.
+/// Is an engine's hit an acceptable answer, given the double scalar reference's? (docs/design.md
+/// §7) The bounds are the equivalence suites' own (tests/bounds/accuracy_bounds.hpp): ids must
+/// agree except inside the ambiguity bands of width lanecast::bounds::kBand; where ids agree,
+/// t must agree within the suite's bound for the engine's precision, formulation and rays.
+#include <lanecast/lanecast.hpp>
 #include <scalar_ref/world.hpp>
 
 #include <cstdint>
@@ -10,17 +12,17 @@
 
 namespace lanecast::bench {
 
-/// Bounds relative to the ray's scale S = |o| + |t*·d| + 1.
+/// Which of the suites' bounds applies to an engine's answers.
 struct Tolerance {
-    double t_rel;  ///< |t − t*| ≤ t_rel·S when the ids agree; near-tie when the two objects' t differ by less
-    double band;   ///< near-tangent: |l² − r²| ≤ band·(|f| + r)² (l = distance of the centre to the line)
+    bool is_float = false;                  ///< float engine against the double reference
+    Quadratic quadratic = Quadratic::stable;  ///< the engine's sphere formulation
+    /// Embree: a float engine whose own sphere test is textbook-style (b² − 4ac), so it gets
+    /// the float textbook bounds whatever the kernel's formulation.
+    [[nodiscard]] static Tolerance embree() { return {true, Quadratic::textbook}; }
 };
 
-/// Float engines (the kernel's float path, Embree): ~100 ulp of S for t. The band is wide
-/// enough for Embree's textbook-style discriminant, whose error is ~u·|f|².
-inline constexpr Tolerance kFloatTolerance{1e-4, 1e-5};
-/// The kernel's double path against the double reference (same formulation: a few ulp).
-inline constexpr Tolerance kDoubleTolerance{1e-10, 1e-12};
+/// The kernel's tolerance for precision `p` on a scene of formulation `q`.
+[[nodiscard]] Tolerance kernel_tolerance(Precision p, Quadratic q);
 
 /// The reference's answer for one ray.
 struct RefHit {
@@ -32,7 +34,10 @@ struct RefHit {
 [[nodiscard]] RefHit reference_hit(const scalar_ref::World<double>& w, const scalar_ref::Ray<double>& ray);
 
 /// Empty if the engine's (id, t) is acceptable for `ray` whose reference answer is `ref`,
-/// else a one-line description ("engine id 3 t 12.5, reference id 4 t 12.25").
+/// else a one-line description ("t out of bounds (3.1 ulp > 2): engine id 3 t 12.5, ...").
+/// Double engines: t within kGeneral* ulp, or for d = (0, 0, −1) within kOrtho* (stable: ulp of
+/// |o − c| + r). Float engines: spheres |Δt|·|d| ≤ kMaxNormalized*·u·(|o| + |c| + r), planes
+/// relative error ≤ kFloatVsDoubleRelative.max.
 [[nodiscard]] std::string check_hit(const scalar_ref::World<double>& w, const scalar_ref::Ray<double>& ray,
                                     const RefHit& ref, std::int32_t id, double t, const Tolerance& tol);
 

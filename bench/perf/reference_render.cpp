@@ -19,24 +19,28 @@ scalar_ref::Ray<double> pixel_ray(const ViewPlane& vp, std::size_t index) {
 
 }  // namespace
 
-ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp, double max_tests) {
+ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp) {
     scalar_ref::World<double>& w = *s.world;
     w.vp = to_reference(vp);
-    const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
-    const double tests = double(n) * double(std::max<std::size_t>(1, w.objects.size()));
-    const auto stride = std::size_t(std::max(1.0, std::ceil(tests / max_tests)));
-    scalar_ref::RenderOutput<double> one;  // a 1 × 1 output: display_pixel's bytes land at offset 0
-    one.hres = one.vres = 1;
-    one.rgb8.assign(3, 0);
+    const auto n = std::ptrdiff_t(vp.hres) * std::ptrdiff_t(vp.vres);
     ReferenceFrame f;
-    for (std::size_t i = 0; i < n; i += stride) {
-        const auto ray = pixel_ray(vp, i);
+    f.pixels.resize(std::size_t(n));
+    f.hits.resize(std::size_t(n));
+    f.rgb.resize(std::size_t(n));
+    // Read-only use of the world per pixel (trace_ray, display_pixel into a per-pixel output).
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        scalar_ref::RenderOutput<double> one;  // a 1 × 1 output: display_pixel's bytes land at offset 0
+        one.hres = one.vres = 1;
+        one.rgb8.assign(3, 0);
+        const auto k = std::size_t(i);
+        const auto ray = pixel_ray(vp, k);
         scalar_ref::ShadeRec<double> sr(w);
         const scalar_ref::RGBColor colour = w.tracer_ptr->trace_ray(ray, sr);
         w.display_pixel(0, 0, colour, one);
-        f.pixels.push_back(i);
-        f.hits.push_back({sr.object_id, sr.t});
-        f.rgb.push_back({one.rgb8[0], one.rgb8[1], one.rgb8[2]});
+        f.pixels[k] = k;
+        f.hits[k] = {sr.object_id, sr.t};
+        f.rgb[k] = {one.rgb8[0], one.rgb8[1], one.rgb8[2]};
     }
     return f;
 }
@@ -66,7 +70,7 @@ std::string check_frame(const BenchScene& s, const ViewPlane& vp, const Referenc
     }
     if (failures == 0) return {};
     return first + " (" + std::to_string(failures) + " of " + std::to_string(ref.pixels.size()) +
-           " sampled pixels fail)";
+           " pixels fail)";
 }
 
 }  // namespace lanecast::bench

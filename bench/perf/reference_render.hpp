@@ -1,6 +1,6 @@
 #pragma once
 /// \file reference_render.hpp
-/// The scalar reference's render at a sample of pixels, and the comparison of an engine's
+/// The scalar reference's render at every pixel, and the comparison of an engine's
 /// frame and 8-bit image with it.
 #include "bench_scenes.hpp"
 #include "reference_check.hpp"
@@ -20,15 +20,15 @@ struct ReferenceFrame {
     std::vector<std::array<std::uint8_t, 3>> rgb;  ///< World::display_pixel's bytes
 };
 
-/// Every pixel when pixels × objects ≤ max_tests, else every k-th pixel (k as small as keeps
-/// the reference within max_tests ray–object tests: about a second).
+/// The reference at every pixel (~10 ns per ray–object test, spread over the OpenMP threads:
+/// ~1 min for random-100000 at 400×400 on 2 cores, once per scene and view).
 /// Sets the world's view plane to `vp`.
-[[nodiscard]] ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp, double max_tests = 1e8);
+[[nodiscard]] ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp);
 
 /// reference_frame(s, vp), computed once per `key` (the case's name) and cached.
 [[nodiscard]] const ReferenceFrame& cached_reference(const std::string& key, const BenchScene& s, const ViewPlane& vp);
 
-/// Empty if every sampled pixel of `frame` passes check_hit and, where the ids agree, `image`
+/// Empty if every pixel of `frame` passes check_hit and, where the ids agree, `image`
 /// has the reference's bytes; else the first failure and the number of failing pixels.
 [[nodiscard]] std::string check_frame(const BenchScene& s, const ViewPlane& vp, const ReferenceFrame& ref,
                                       const Frame& frame, const Image8& image, const Tolerance& tol);

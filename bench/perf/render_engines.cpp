@@ -17,7 +17,7 @@ constexpr double kMaxReferenceTests = 1e8;
 
 double pixels(const ViewPlane& vp) { return double(vp.hres) * double(vp.vres); }
 
-const Tolerance& tolerance(Precision p) { return p == Precision::f32 ? kFloatTolerance : kDoubleTolerance; }
+Tolerance tolerance(const BenchScene& s, Precision p) { return kernel_tolerance(p, s.scene.quadratic()); }
 
 /// Checks `fill` once against the reference, then times fill + display.
 template <class Fill>
@@ -47,7 +47,7 @@ void register_kernel_render(const std::string& name, const RenderCase& rc, const
     benchmark::internal::Benchmark* b = add(name, [=](benchmark::State& st) {
         const Scene& scene = rc.scene().scene;
         const ViewPlane vp = rc.view(rc.scene());
-        run_frame_engine(st, name, rc, tolerance(opt.precision),
+        run_frame_engine(st, name, rc, tolerance(rc.scene(), opt.precision),
                          [&](Frame& f) { return render_into(f, scene, vp, opt) == Status::ok; });
     });
     if (opt.threads != 1) b->UseRealTime();
@@ -63,7 +63,8 @@ void register_kernel_image_render(const std::string& name, const RenderCase& rc,
             if (render_into(frame, s.scene, vp, opt) != Status::ok || render_image(image, s.scene, vp, opt) != Status::ok)
                 return "render failed";
             const Image8 shown = display(frame, vp.gamma);
-            const std::string e = check_frame(s, vp, cached_reference(rc.key, s, vp), frame, shown, tolerance(opt.precision));
+            const std::string e = check_frame(s, vp, cached_reference(rc.key, s, vp), frame, shown,
+                                              tolerance(s, opt.precision));
             if (!e.empty() || image.rgb == shown.rgb) return e;
             return "render_image differs from display(render_into(...))";
         });
@@ -103,7 +104,7 @@ void register_embree_render(const std::string& name, const RenderCase& rc) {
     add(name, [=](benchmark::State& st) {
         const EmbreeEngine& e = embree_of(rc.scene());
         const ViewPlane vp = rc.view(rc.scene());
-        run_frame_engine(st, name, rc, kFloatTolerance, [&](Frame& f) {
+        run_frame_engine(st, name, rc, Tolerance::embree(), [&](Frame& f) {
             const FlushDenormals ftz_daz;  // only while Embree runs: display and the check run without
             e.render_into(f, vp);
             return true;

@@ -1,9 +1,16 @@
 // `lanecast cast`: exact answers for rays whose hits are representable, in both precisions.
 #include "cli_run.hpp"
 
+#include <lanecast/lanecast.hpp>
+#include <scenefile/builtin_scenes.hpp>
+#include <scenefile/rays_csv.hpp>
+#include <scenefile/scene_file.hpp>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <set>
 
 namespace {
 
@@ -36,6 +43,74 @@ TEST_F(CliTest, CastExactHitsBothPrecisionsAndFormulations) {
             EXPECT_EQ(r.err, "");
         }
     }
+}
+
+// Rays whose answers depend on the precision and the formulation: off-axis hits (t not a float)
+// and far origins (textbook's b² − ac cancels in float). The tool must print what the library
+// answers for the options given, and the four answers must differ, so that an ignored
+// --precision or --quadratic fails.
+const char* const kSensitiveRays =
+    "0.1,0.2,100,0,0,-1\n"
+    "30.3,-20.7,100,0,0,-1\n"
+    "0,0.5,1e6,0,0,-1\n"
+    "0.25,0,3e5,0,0.0001,-1\n";
+
+template <class T>
+std::string library_hits(const std::string& csv, lanecast::Quadratic q, lanecast::Isa isa = lanecast::Isa::best) {
+    auto desc = lanecast::scenefile::load_builtin("fig3-18-red-sphere");
+    EXPECT_TRUE(desc.has_value()) << desc.error();
+    auto scene = lanecast::scenefile::build_scene(*desc, lanecast::Precisions::both, q, isa);
+    EXPECT_TRUE(scene.has_value()) << scene.error();
+    const auto rays = lanecast::scenefile::parse_rays_csv(csv, "rays.csv");
+    EXPECT_TRUE(rays.has_value());
+    std::vector<lanecast::Ray<T>> in;
+    for (const auto& r : *rays) in.push_back({T(r.ox), T(r.oy), T(r.oz), T(r.dx), T(r.dy), T(r.dz)});
+    std::vector<lanecast::Hit<T>> hits(in.size());
+    EXPECT_EQ(scene->intersect(std::span<const lanecast::Ray<T>>(in), std::span<lanecast::Hit<T>>(hits)),
+              lanecast::Status::ok);
+    return lanecast::scenefile::format_hits(std::span<const lanecast::Hit<T>>(hits));
+}
+
+TEST_F(CliTest, CastHonoursPrecisionAndQuadratic) {
+    dir.write("rays.csv", kSensitiveRays);
+    std::set<std::string> outputs;
+    for (const char* precision : {"float", "double"}) {
+        for (const auto q : {lanecast::Quadratic::stable, lanecast::Quadratic::textbook}) {
+            const std::string quadratic = q == lanecast::Quadratic::stable ? "stable" : "textbook";
+            SCOPED_TRACE(std::string(precision) + " " + quadratic);
+            const auto r = run(std::string("cast --scene fig3-18-red-sphere --rays rays.csv --precision ") + precision +
+                               " --quadratic " + quadratic);
+            ASSERT_EQ(r.status, 0) << r.err;
+            EXPECT_EQ(r.out, std::string(precision) == "float" ? library_hits<float>(kSensitiveRays, q)
+                                                               : library_hits<double>(kSensitiveRays, q));
+            outputs.insert(r.out);
+        }
+    }
+    EXPECT_EQ(outputs.size(), 4u) << "precision and formulation must each change these answers";
+}
+
+// --isa: every ISA this CPU runs gives the library's answers; an ISA it does not run is refused
+// (exit 2, one line); an unknown name is refused by the option parser.
+TEST_F(CliTest, CastIsaOption) {
+    dir.write("rays.csv", kSensitiveRays);
+    const std::vector<lanecast::Isa> supported = lanecast::supported_isas();
+    for (const lanecast::Isa isa : {lanecast::Isa::sse4_2, lanecast::Isa::avx2, lanecast::Isa::avx512}) {
+        const std::string name = lanecast::to_string(isa);
+        SCOPED_TRACE(name);
+        const auto r = run("cast --scene fig3-18-red-sphere --rays rays.csv --isa " + name);
+        if (std::find(supported.begin(), supported.end(), isa) != supported.end()) {
+            ASSERT_EQ(r.status, 0) << r.err;
+            EXPECT_EQ(r.out, library_hits<float>(kSensitiveRays, lanecast::Quadratic::stable, isa));
+        } else {
+            EXPECT_EQ(r.status, 2);
+            EXPECT_EQ(r.out, "");
+            EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+        }
+    }
+    const auto bad = run("cast --scene fig3-18-red-sphere --rays rays.csv --isa avx9000");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_EQ(bad.out, "");
+    EXPECT_NE(bad.err.find("--isa"), std::string::npos) << bad.err;
 }
 
 TEST_F(CliTest, CastToFileEqualsStdout) {

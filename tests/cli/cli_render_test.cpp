@@ -2,6 +2,10 @@
 #include "cli_run.hpp"
 #include "png_read.hpp"
 
+#include <lanecast/lanecast.hpp>
+#include <scenefile/builtin_scenes.hpp>
+#include <scenefile/scene_file.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +19,22 @@ using lanecast::testing::png_header_size;
 using lanecast::testing::read_file;
 using lanecast::testing::read_png;
 using Size = std::pair<long, long>;
+
+// The image the library renders for built-in `name` (rows top to bottom, as in the PNG).
+std::vector<std::uint8_t> library_image(const std::string& name, lanecast::Precision p,
+                                        lanecast::Tracer tracer = lanecast::Tracer::colour,
+                                        lanecast::ToneMap tone = lanecast::ToneMap::max_to_one) {
+    auto desc = lanecast::scenefile::load_builtin(name);
+    EXPECT_TRUE(desc.has_value()) << desc.error();
+    auto scene = lanecast::scenefile::build_scene(*desc);
+    EXPECT_TRUE(scene.has_value()) << scene.error();
+    lanecast::RenderOptions opt;
+    opt.precision = p;
+    opt.tracer = tracer;
+    lanecast::Image8 image;
+    EXPECT_EQ(lanecast::render_image(image, *scene, desc->view, opt, tone), lanecast::Status::ok);
+    return image.rgb;
+}
 
 TEST_F(CliTest, RenderWithoutArgumentsMakesTheChapterOpener) {
     const auto r = run("render");
@@ -40,6 +60,11 @@ TEST_F(CliTest, RenderEachFigure) {
             ASSERT_TRUE(png.ok);
             EXPECT_EQ(png.width, size);
             EXPECT_EQ(png.height, size);
+            // Byte for byte the library's render of the same scene and precision (whose pixels
+            // the kernel suites check against scalar_ref).
+            EXPECT_TRUE(png.rgb == library_image(name, std::string(precision) == "float" ? lanecast::Precision::f32
+                                                                                         : lanecast::Precision::f64))
+                << "the PNG is not the library's image";
         }
     }
 }
@@ -81,15 +106,29 @@ TEST_F(CliTest, BinningGivesIdenticalHits) {
 }
 
 TEST_F(CliTest, EveryTracerAndToneMapRuns) {
-    for (const char* tracer : {"colour", "depth", "normal", "id"}) {
-        for (const char* tone : {"max-to-one", "clamp"}) {
+    const std::pair<const char*, lanecast::Tracer> tracers[] = {{"colour", lanecast::Tracer::colour},
+                                                                {"depth", lanecast::Tracer::depth},
+                                                                {"normal", lanecast::Tracer::normal},
+                                                                {"id", lanecast::Tracer::id}};
+    const std::pair<const char*, lanecast::ToneMap> tones[] = {{"max-to-one", lanecast::ToneMap::max_to_one},
+                                                               {"clamp", lanecast::ToneMap::clamp_to_colour}};
+    std::vector<std::vector<std::uint8_t>> seen;
+    for (const auto& [tracer, tracer_value] : tracers) {
+        for (const auto& [tone, tone_value] : tones) {
             SCOPED_TRACE(std::string(tracer) + " " + tone);
             const auto r = run(std::string("render --scene fig3-20-two-spheres-plane -o t.png --threads 2 --tracer ") +
                                tracer + " --tone " + tone);
             ASSERT_EQ(r.status, 0) << r.err;
-            EXPECT_TRUE(read_png(dir.file("t.png")).ok);
+            const auto png = read_png(dir.file("t.png"));
+            ASSERT_TRUE(png.ok);
+            EXPECT_TRUE(png.rgb == library_image("fig3-20-two-spheres-plane", lanecast::Precision::f32, tracer_value,
+                                                 tone_value))
+                << "the PNG is not the library's image for this tracer and tone map";
+            if (std::string(tone) == "max-to-one") seen.push_back(png.rgb);
         }
     }
+    for (std::size_t a = 0; a < seen.size(); ++a)
+        for (std::size_t b = a + 1; b < seen.size(); ++b) EXPECT_FALSE(seen[a] == seen[b]) << "tracers " << a << ", " << b;
 }
 
 TEST_F(CliTest, ScenesListsEveryBuiltin) {

@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <limits>
+#include <ostream>
 #include <vector>
 
 namespace {
@@ -47,6 +49,18 @@ struct BadCsv {
 
 class RaysCsvError : public ::testing::TestWithParam<BadCsv> {};
 
+// Stable test names and listings (no pointer bytes): the case number and the message's words.
+std::string csv_case_name(const ::testing::TestParamInfo<BadCsv>& info) {
+    std::string name = "case" + std::to_string(info.index) + "_";
+    for (const char* c = info.param.message; *c != '\0' && name.size() < 56; ++c)
+        if (std::isalnum(static_cast<unsigned char>(*c))) name += *c;
+        else if (name.back() != '_') name += '_';
+    return name;
+}
+
+void PrintTo(const BadCsv& c, std::ostream* os) { *os << c.message; }
+
+
 TEST_P(RaysCsvError, ExactMessage) {
     const auto rays = parse_rays_csv(GetParam().text, "r.csv");
     ASSERT_FALSE(rays) << GetParam().text;
@@ -62,7 +76,8 @@ INSTANTIATE_TEST_SUITE_P(Messages, RaysCsvError, ::testing::Values(
     BadCsv{"0x10,0,0,0,0,1\n", "r.csv: line 1: field 1: not a number: \"0x10\""},
     BadCsv{"1 2,0,0,0,0,1\n", "r.csv: line 1: field 1: not a number: \"1 2\""},
     BadCsv{"+-1,0,0,0,0,1\n", "r.csv: line 1: field 1: not a number: \"+-1\""},
-    BadCsv{"0,0,0,1e400,0,1\n", "r.csv: line 1: field 4: out of range: \"1e400\""}));
+    BadCsv{"0,0,0,1e400,0,1\n", "r.csv: line 1: field 4: out of range: \"1e400\""}),
+    csv_case_name);
 
 TEST(RayLines, EightColumnsAndFirstRayColumns) {
     const std::string text = "# c\n\n 1,2,3,4,5,6,0.5,inf\n7,8,9,10,11,12,-1,2e3\n";

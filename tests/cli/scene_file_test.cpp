@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -69,6 +71,18 @@ struct BadScene {
 };
 
 class SceneFileError : public ::testing::TestWithParam<BadScene> {};
+
+// Stable test names and listings (no pointer bytes): the case number and the message's words.
+std::string scene_case_name(const ::testing::TestParamInfo<BadScene>& info) {
+    std::string name = "case" + std::to_string(info.index) + "_";
+    for (const char* c = info.param.message; *c != '\0' && name.size() < 56; ++c)
+        if (std::isalnum(static_cast<unsigned char>(*c))) name += *c;
+        else if (name.back() != '_') name += '_';
+    return name;
+}
+
+void PrintTo(const BadScene& c, std::ostream* os) { *os << c.message; }
+
 
 TEST_P(SceneFileError, ExactOneLineMessage) {
     const auto d = parse_scene(GetParam().json, "f.json");
@@ -141,7 +155,8 @@ INSTANTIATE_TEST_SUITE_P(Messages, SceneFileError, ::testing::Values(
              "f.json: camera: distance must be finite and > 0"},
     BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 5], "look_at": [0, 0, 0], "distance": 1, "zoom": -1}})",
              "f.json: camera: zoom must be finite and > 0"},
-    BadScene{R"({"objects": [], "camera": 3})", "f.json: camera: expected an object"}));
+    BadScene{R"({"objects": [], "camera": 3})", "f.json: camera: expected an object"}),
+    scene_case_name);
 
 std::vector<double> xyz(const lanecast::Vec3& v) { return {v.x, v.y, v.z}; }
 

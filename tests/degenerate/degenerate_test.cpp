@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -100,8 +101,19 @@ TEST(Degenerate, AllObjectsIdentical) {
             opt.binning = binning;
             const auto frame = render(*scene, vp, opt);
             ASSERT_TRUE(frame);
-            // Exact ties everywhere: the lowest id of each kind wins (sphere 0, else plane 300).
-            for (std::size_t i = 0; i < frame->id.size(); ++i) EXPECT_TRUE(frame->id[i] == 0 || frame->id[i] == 300) << i;
+            // Exact ties everywhere: the lowest id of each kind wins. Pixel centres are at odd
+            // x, y (s = 2), so x² + y² ≡ 2 (mod 8) is never 1600: inside the disk sphere 0 at
+            // t = 100 − √(1600 − x² − y²) (its front is nearer than the planes at z = −10),
+            // outside it plane 300 at t = 110.
+            for (int r = 0; r < vp.vres; ++r)
+                for (int c = 0; c < vp.hres; ++c) {
+                    const std::size_t i = std::size_t(r * vp.hres + c);
+                    const double x = 2 * (c - 32 + 0.5), y = 2 * (r - 24 + 0.5), rho2 = x * x + y * y;
+                    const bool in = rho2 < 1600;
+                    EXPECT_EQ(frame->id[i], in ? 0 : 300) << "pixel " << r << "," << c;
+                    const double t = in ? 100 - std::sqrt(1600 - rho2) : 110;
+                    EXPECT_NEAR(frame->t[i], t, (p == Precision::f32 ? 1e-5 : 1e-13) * 110) << "pixel " << r << "," << c;
+                }
         }
     }
     expect_render_matches_cast<float>(*scene, vp);

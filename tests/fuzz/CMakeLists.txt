@@ -4,9 +4,11 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LANECAST_BUILD_FUZZERS needs clang (libFuzzer)")
 endif()
+# Answers are checked with the benchmarks' reference check (one source, the suites' bounds).
 foreach(target fuzz_scene_json fuzz_rays_csv)
-  add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE lanecast::scenefile lanecast::kernel lanecast::warnings)
+  add_executable(${target} ${target}.cpp ${PROJECT_SOURCE_DIR}/bench/perf/reference_check.cpp)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/bench/perf ${PROJECT_SOURCE_DIR}/tests/bounds)
+  target_link_libraries(${target} PRIVATE lanecast::scenefile lanecast::kernel lanecast::scalar_ref lanecast::warnings)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -1,6 +1,8 @@
 // Rays CSV: parse, then cast every ray against a fixed two-object scene in float and double.
 // Invariants: no crash or sanitizer report; a rejection is one line naming the file and line;
-// every hit is a miss (−1, +inf) or a valid id with epsilon < t < +inf.
+// every hit is a miss (−1, +inf) or a valid id with epsilon < t < +inf, and, for rays in the
+// range where the double reference is trustworthy, the reference's answer within the suites'
+// bounds (lanecast_fuzz::check_answer).
 #include "fuzz_check.hpp"
 
 #include <lanecast/lanecast.hpp>
@@ -29,10 +31,21 @@ void cast_and_check(const std::vector<lanecast::Ray<T>>& rays) {
     if (fixed_scene().intersect(std::span<const lanecast::Ray<T>>(rays), std::span<lanecast::Hit<T>>(hits)) !=
         lanecast::Status::ok)
         __builtin_trap();
-    for (const auto& h : hits) {
+    static const auto world = lanecast_fuzz::reference_world(fixed_scene());
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        const auto& h = hits[i];
         const bool miss = h.id == -1 && std::isinf(h.t) && h.t > 0;
         const bool hit = (h.id == 0 || h.id == 1) && h.t > T(1e-6) && std::isfinite(h.t);
         if (!miss && !hit) __builtin_trap();
+        const auto& r = rays[i];
+        const double len = std::sqrt(double(r.dx) * r.dx + double(r.dy) * r.dy + double(r.dz) * r.dz);
+        if (!lanecast_fuzz::moderate(1e4, {double(r.ox), double(r.oy), double(r.oz), double(r.dx), double(r.dy),
+                                           double(r.dz)}) || !(len >= 1e-4))
+            continue;
+        const scalar_ref::Ray<double> ray({double(r.ox), double(r.oy), double(r.oz)}, {double(r.dx), double(r.dy), double(r.dz)});
+        lanecast_fuzz::check_answer(*world, ray, h.id, double(h.t),
+                                    sizeof(T) == sizeof(float) ? lanecast::Precision::f32 : lanecast::Precision::f64,
+                                    lanecast::Quadratic::stable, "fuzz.csv ray");
     }
 }
 

@@ -6,7 +6,8 @@ add_library(lanecast_kernel_test_support STATIC
   support/sweep.cpp
   support/oracle.cpp
   support/tally.cpp)
-target_include_directories(lanecast_kernel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(lanecast_kernel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
+  ${CMAKE_CURRENT_SOURCE_DIR}/../bounds)
 target_link_libraries(lanecast_kernel_test_support PUBLIC lanecast::kernel lanecast::scalar_ref GTest::gtest
   PRIVATE lanecast::warnings)
 
@@ -15,13 +16,16 @@ lanecast_add_test(kernel_equivalence_test
   equivalence_coherent_test.cpp
   equivalence_stream_test.cpp
   equivalence_isa_test.cpp
-  equivalence_float_double_test.cpp)
+  equivalence_float_double_test.cpp
+  equivalence_epsilon_test.cpp)
 target_link_libraries(kernel_equivalence_test PRIVATE lanecast_kernel_test_support)
 
 lanecast_add_test(kernel_semantics_test
   semantics_cases_test.cpp
   semantics_invalid_rays_test.cpp
   semantics_geometry_test.cpp
+  semantics_geometry_oracle_test.cpp
+  semantics_rescale_test.cpp
   semantics_scene_test.cpp
   semantics_interval_test.cpp)
 target_link_libraries(kernel_semantics_test PRIVATE lanecast_kernel_test_support)
@@ -35,6 +39,8 @@ target_link_libraries(kernel_validation_test PRIVATE lanecast_kernel_test_suppor
 lanecast_add_test(kernel_render_test
   render_support.cpp
   render_binning_test.cpp
+  render_oracle_test.cpp
+  render_tracer_oracle_test.cpp
   render_figures_test.cpp
   render_tracers_test.cpp
   render_display_test.cpp

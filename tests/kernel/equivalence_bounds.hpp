@@ -13,10 +13,13 @@
 /// ×1/(2a) differs).
 #include "tally.hpp"
 
+#include <accuracy_bounds.hpp>
+
 namespace lctest {
 
-inline constexpr Bounds kGeneralStable{256, 4};
-inline constexpr Bounds kGeneralTextbook{2, 1};
+inline constexpr Bounds kGeneralStable{lanecast::bounds::kGeneralStable.max, lanecast::bounds::kGeneralStable.p999};
+inline constexpr Bounds kGeneralTextbook{lanecast::bounds::kGeneralTextbook.max,
+                                         lanecast::bounds::kGeneralTextbook.p999};
 
 /// The bound for formulation q.
 [[nodiscard]] inline const Bounds& general_bounds(lanecast::Quadratic q) {

@@ -22,8 +22,8 @@ constexpr int kPacketsPerScene = 300;  // 36,000 rays per direction kind, ~20k a
 // - (0, 0, −1), stable: the orthographic t = fz ∓ √Δ is accurate to the scale of its operands,
 //   not of t, so it is measured in ulp(|o − c| + r) of the winning sphere: max 2 [5.5].
 // - (0, 0, −1), textbook: d·d = 1 makes 1/(d·d) exact, so t equals the reference bit for bit.
-constexpr Bounds kOrthoStable{8, 2};
-constexpr Bounds kOrthoTextbook{0, 0};
+constexpr Bounds kOrthoStable{lanecast::bounds::kOrthoStable.max, lanecast::bounds::kOrthoStable.p999};
+constexpr Bounds kOrthoTextbook{lanecast::bounds::kOrthoTextbook.max, lanecast::bounds::kOrthoTextbook.p999};
 
 template <class T>
 class EquivalenceCoherent : public ::testing::Test {};

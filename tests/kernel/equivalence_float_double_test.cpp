@@ -4,6 +4,8 @@
 #include "sweep.hpp"
 #include "tally.hpp"
 
+#include <bound_report.hpp>
+
 
 namespace lctest {
 namespace {
@@ -22,9 +24,9 @@ constexpr int kPacketsPerScene = 300;
 // 1..30: max 7.9e-4, p99.9 ≤ 4.2e-5]. Spheres only, the scale-normalized error |Δt|·|d|/(u·S),
 // S = |o| + |c| + r (DESIGN.md §8): stable max 9.4 [60], textbook max 151 [231] — the textbook
 // formula's b² − 4ac loses more.
-constexpr Bounds kRelative{2e-3, 1e-4};
-constexpr double kMaxNormalizedStable = 128;
-constexpr double kMaxNormalizedTextbook = 512;
+constexpr Bounds kRelative{lanecast::bounds::kFloatVsDoubleRelative.max, lanecast::bounds::kFloatVsDoubleRelative.p999};
+using lanecast::bounds::kMaxNormalizedStable;
+using lanecast::bounds::kMaxNormalizedTextbook;
 
 enum class Entry { packet, coherent, ortho, stream };
 const char* name(Entry e) {
@@ -84,7 +86,10 @@ TEST(EquivalenceFloatDouble, FloatKernelMatchesDoubleReference) {
             });
             const bool stable = c.quadratic == lanecast::Quadratic::stable;
             expect_within(tally, kRelative, std::string("float vs double ") + name(e) + " " + describe(c));
-            EXPECT_LE(tally.max_normalized, stable ? kMaxNormalizedStable : kMaxNormalizedTextbook);
+            const double normalized_bound = stable ? kMaxNormalizedStable : kMaxNormalizedTextbook;
+            lanecast::bounds::report_bound(std::string("float vs double normalized ") + name(e) + " " + describe(c),
+                                           tally.max_normalized, normalized_bound);
+            EXPECT_LE(tally.max_normalized, normalized_bound);
         }
     });
 }

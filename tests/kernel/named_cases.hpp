@@ -45,7 +45,22 @@ std::vector<NamedCase<T>> named_cases() {
     const ObjectDesc a1 = sphere({0, 0, 0}, 1), b2 = sphere({0, 0, -1}, 2);  // both hit (0,0,5)−z at t = 4
     const ObjectDesc tilted = plane({0, 0, 1}, {0, 1, 1});                    // (0,0,5)−z hits it at t = 4
     const R down{0, 0, 5, 0, 0, -1};
+    // Ties beyond the first object blocks: 9 never-hit spheres, then the tying pair at ids 9
+    // and 13 (8-lane blocks) and a sphere 17 / plane 18 pair (16-lane blocks).
+    std::vector<ObjectDesc> high_ids(9, far_miss);
+    high_ids.push_back(b2);
+    high_ids.insert(high_ids.end(), 3, far_miss);
+    high_ids.push_back(a1);
+    std::vector<ObjectDesc> block16(17, far_miss);
+    block16.push_back(a1);
+    block16.push_back(tilted);
     return {
+        // From inside, the far root exactly at epsilon (the near root is negative): a miss.
+        {"sphere far root exactly at epsilon: miss", {unit}, kPow2Epsilon, {0, 0, -1 + e, 0, 0, -1}, -1, inf, false},
+        {"sphere far root at 2 epsilon", {unit}, kPow2Epsilon, {0, 0, -1 + 2 * e, 0, 0, -1}, 0, 2 * e, false},
+        {"sphere far root exactly at epsilon along +x: miss", {unit}, kPow2Epsilon, {1 - e, 0, 0, 1, 0, 0}, -1, inf, false},
+        {"tie sphere/sphere at ids 9 and 13", high_ids, 1e-6, down, 9, 4},
+        {"tie sphere 17 / plane 18", block16, 1e-6, down, 17, 4},
         // Epsilon: strict acceptance, epsilon < t.
         {"sphere near root exactly at epsilon: far side", {unit}, kPow2Epsilon, {0, 0, 1 + e, 0, 0, -1}, 0, 2 + e, false},
         {"sphere near root just above epsilon", {unit}, kPow2Epsilon, {0, 0, 1 + 2 * e, 0, 0, -1}, 0, 2 * e, false},

@@ -77,7 +77,20 @@ TEST(ValidationView, SmallestValidViewRenders) {
     vp.zw = -1e300;
     auto frame = lanecast::render(*scene, vp, {lanecast::Precision::f64});
     ASSERT_TRUE(frame.has_value()) << frame.error();
-    EXPECT_EQ(frame->id.size(), 1u);
+    ASSERT_EQ(frame->id.size(), 1u);
+    // The one ray starts at z = −1e300 and points away from the unit sphere: a miss showing
+    // the background (black), displayed as black whatever the gamma.
+    EXPECT_EQ(frame->id[0], -1);
+    EXPECT_EQ(frame->t[0], std::numeric_limits<double>::infinity());
+    EXPECT_EQ(frame->rgb[0], lanecast::Color{});
+    EXPECT_EQ(lanecast::display(*frame, vp.gamma).rgb, (std::vector<std::uint8_t>{0, 0, 0}));
+    // The same smallest view looking at the sphere from z = 2: the pixel centre is at
+    // x = y = 0 (s·(0 − 1/2 + 1/2)), so it hits the front at t = 1 exactly.
+    vp.zw = 2;
+    frame = lanecast::render(*scene, vp, {lanecast::Precision::f64});
+    ASSERT_TRUE(frame.has_value()) << frame.error();
+    EXPECT_EQ(frame->id[0], 0);
+    EXPECT_EQ(frame->t[0], 1.0);
 }
 
 }  // namespace

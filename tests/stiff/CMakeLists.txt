@@ -14,3 +14,4 @@ lanecast_add_test(stiff_test
   verdict_test.cpp
   long_direction_test.cpp)
 target_link_libraries(stiff_test PRIVATE lanecast::numerics)
+target_include_directories(stiff_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../bounds)

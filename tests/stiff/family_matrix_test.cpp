@@ -5,6 +5,7 @@
 #include "stiff_bounds.hpp"
 #include "stiff_cache.hpp"
 
+#include <bound_report.hpp>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -43,7 +44,13 @@ std::string first_difference(const FamilyHits<T>& a, const FamilyHits<T>& b) {
     return a.size() == b.size() ? "" : "different case counts";
 }
 
-void expect_within(const numerics::ErrorStats& s, const stiff::Bound& b) {
+void expect_within(const numerics::ErrorStats& s, const stiff::Bound& b, const std::string& name) {
+    using lanecast::bounds::report_bound;
+    report_bound("stiff " + name + " p99", s.quantile(0.99), b.p99);
+    report_bound("stiff " + name + " max", s.max_error(), b.max);
+    report_bound("stiff " + name + " cond_max", s.conditioned_quantile(1), b.cond_max);
+    report_bound("stiff " + name + " misclassified", double(s.misclassified), double(b.misclassified));
+    report_bound("stiff " + name + " hard", double(s.hard_total()), double(b.hard));
     std::string examples;
     for (const std::string& e : s.examples) examples += "\n  " + e;
     EXPECT_LE(s.hard_total(), b.hard) << "rays with hard failures" << examples;
@@ -61,7 +68,7 @@ void check_family(const FamilyInfo& info, lanecast::Quadratic q) {
         const auto* rf = stiff::referenced<T>(info, mode, error);
         ASSERT_NE(rf, nullptr) << error;
         SCOPED_TRACE(std::string("family ") + info.name + " mode " + numerics::to_string(mode) + " seed " +
-                     std::to_string(numerics::default_seed(info.name, mode)));
+                     std::to_string(stiff::family_seed(info.name, mode)));
         FamilyHits<T> binned;
         for (const Path path : numerics::kAllPaths) {
             if (!numerics::applicable(path, mode)) continue;
@@ -71,7 +78,8 @@ void check_family(const FamilyInfo& info, lanecast::Quadratic q) {
                 FamilyHits<T> hits;
                 const auto stats = numerics::evaluate<T>(*rf, q, isa, path, &hits);
                 ASSERT_TRUE(stats.has_value()) << stats.error();
-                expect_within(*stats, b);
+                expect_within(*stats, b,
+                              std::string(info.name) + " " + stiff::precision_name<T>() + " " + stiff::to_string(q));
                 if (first.empty()) {
                     std::printf("[measured] %-15s %-8s %-6s %-8s %-15s %s\n", info.name, numerics::to_string(mode),
                                 stiff::precision_name<T>(), stiff::to_string(q), numerics::to_string(path),

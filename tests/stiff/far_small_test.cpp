@@ -3,9 +3,12 @@
 // failure rate per decade of D/r (the README's numbers) and asserts stable has none.
 #include "stiff_cache.hpp"
 
+#include <bound_report.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <cstdio>
 
 namespace {
@@ -37,15 +40,17 @@ Decades per_decade(const numerics::ReferencedFamily<T>& rf, lanecast::Quadratic 
     return d;
 }
 
+// Textbook's failure rate must exceed min_textbook_rate if given (its known weakness is still
+// there) and its failures per mode stay at most max_textbook_bad; stable never fails.
 template <class T>
-void compare(double min_textbook_rate) {
+void compare(std::optional<double> min_textbook_rate, std::size_t max_textbook_bad) {
     const numerics::FamilyInfo& info = *numerics::find_family("far-small");
     for (const Mode mode : info.modes) {
         std::string error;
         const auto* rf = stiff::referenced<T>(info, mode, error);
         ASSERT_NE(rf, nullptr) << error;
         SCOPED_TRACE(std::string("mode ") + numerics::to_string(mode) + " seed " +
-                     std::to_string(numerics::default_seed(info.name, mode)));
+                     std::to_string(stiff::family_seed(info.name, mode)));
         const Path path = mode == Mode::general ? Path::packet : Path::coherent;
         const Decades text = per_decade(*rf, lanecast::Quadratic::textbook, path);
         const Decades stab = per_decade(*rf, lanecast::Quadratic::stable, path);
@@ -58,18 +63,24 @@ void compare(double min_textbook_rate) {
         }
         const double rate = double(text_bad) / double(total);
         std::printf("  all: %.1f%% textbook, %zu stable\n", 100 * rate, stab_bad);
-        EXPECT_GT(rate, min_textbook_rate) << "textbook no longer fails far small spheres: update DESIGN/README";
+        if (min_textbook_rate) {
+            EXPECT_GT(rate, *min_textbook_rate) << "textbook no longer fails far small spheres: update DESIGN/README";
+        }
+        EXPECT_LE(text_bad, max_textbook_bad) << "textbook fails more far small spheres than measured";
+        lanecast::bounds::report_bound(std::string("far-small textbook bad ") + stiff::precision_name<T>(),
+                                       double(text_bad), double(max_textbook_bad));
         EXPECT_EQ(stab_bad, 0u) << "stable formulation misclassified far small spheres";
     }
 }
 
 // Float: measured 25.3% (general), 25.9% (coherent), 22.1% (ortho) of the rays, almost all
 // of them at D/r ≥ 1e4 ((D/r)² ≥ 1e8 ≈ 1/u); stable: 0.
-TEST(FarSmall, FloatTextbookFailsStableDoesNot) { compare<float>(0.15); }
+TEST(FarSmall, FloatTextbookFailsStableDoesNot) { compare<float>(0.15, 12288); }
 
 // Double: textbook fails only where (D/r)² approaches 1/u = 9e15, i.e. beyond this family's
-// 1e7 (measured 0, 2 and 3 rays); its error is what shows it instead (next test). Stable: 0.
-TEST(FarSmall, DoubleStableNeverFails) { compare<double>(-1); }
+// 1e7 (measured 0, 2 and 3 rays on the default seeds; at most 4× the maximum over seeds 1..30,
+// see tests/seed_sweep); its error is what shows it instead (next test). Stable: 0.
+TEST(FarSmall, DoubleStableNeverFails) { compare<double>(std::nullopt, 12); }
 
 // Double textbook p99 error measured 1.35e7 u (general) against stable's 3.3 u: the
 // cancellation costs ~(D/r)²·u relative in the discriminant, which double survives only

@@ -29,7 +29,7 @@ double worst_relative(lanecast::Quadratic q) {
         for (const Path path : numerics::kAllPaths) {
             if (!numerics::applicable(path, mode)) continue;
             SCOPED_TRACE(std::string("mode ") + numerics::to_string(mode) + " path " + numerics::to_string(path) +
-                         " seed " + std::to_string(numerics::default_seed(info.name, mode)));
+                         " seed " + std::to_string(stiff::family_seed(info.name, mode)));
             const auto s = numerics::evaluate<T>(*rf, q, lanecast::Isa::best, path);
             EXPECT_TRUE(s.has_value()) << (s ? "" : s.error());
             if (!s) continue;

@@ -39,7 +39,37 @@ struct Named {
     double t;   ///< expected t, exact once rounded to T
 };
 
+// 2^-10: an epsilon for which 1 ± ε, (1 ± ε)² − 1 and every root below are exact.
+constexpr double kE = 0x1p-10;
+
+// n spheres no ray of these cases can hit, to push the interesting objects to higher ids (ties
+// across 8- and 16-lane object blocks).
+std::vector<numerics::Object> misses(int n) {
+    std::vector<numerics::Object> out;
+    for (int i = 0; i < n; ++i) out.push_back(sphere({100.0 + 10 * i, 100, 0}, 1));
+    return out;
+}
+
+std::vector<numerics::Object> with(std::vector<numerics::Object> a, const std::vector<numerics::Object>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
 const Named kCases[] = {
+    // The sphere's near root exactly at epsilon on the render path: rejected, the far side wins.
+    {"sphere near root at epsilon", {{sphere({0, 0, 0}, 1)}, {0, 0, 1 + kE, 0, 0, -1}, view(1, 1, 1 + kE), 0, kE}, 0, 2 + kE},
+    // From inside, the far root exactly at epsilon (near root negative): a miss; 2ε: a hit.
+    {"far root at epsilon", {{sphere({0, 0, 0}, 1)}, {0, 0, -1 + kE, 0, 0, -1}, view(1, 1, -1 + kE), 0, kE}, -1, 0},
+    {"far root at 2 epsilon", {{sphere({0, 0, 0}, 1)}, {0, 0, -1 + 2 * kE, 0, 0, -1}, view(1, 1, -1 + 2 * kE), 0, kE},
+     0, 2 * kE},
+    {"far root at epsilon, +x", {{sphere({0, 0, 0}, 1)}, {1 - kE, 0, 0, 1, 0, 0}, {}, 0, kE}, -1, 0},
+    // Ties at t = 4 between ids 9 and 13, and 17 (sphere) and 18 (plane): the lower id wins.
+    {"tie, ids 9 and 13", {with(with(with(misses(9), {sphere({0, 0, -1}, 2)}), misses(3)), {sphere({0, 0, 0}, 1)}),
+                          {0, 0, 5, 0, 0, -1}, view(1, 1, 5), 0}, 9, 4},
+    {"tie, ids 17 and 18", {with(with(misses(17), {sphere({0, 0, 0}, 1)}), {plane({0, 0, 1}, {0, 0, 1})}),
+                           {0, 0, 5, 0, 0, -1}, view(1, 1, 5), 0}, 17, 4},
+    {"tie, plane 20 before sphere 23", {with(with(with(misses(20), {plane({0, 0, 1}, {0, 0, 1})}), misses(2)),
+                                            {sphere({0, 0, 0}, 1)}), {0, 0, 5, 0, 0, -1}, view(1, 1, 5), 0}, 20, 4},
     // f = (1, 0, 5): b′ = 5, l = (1, 0, 0), Δ = 0 exactly (textbook: disc = 100 − 100).
     {"tangent", {{sphere({0, 0, 0}, 1)}, {1, 0, 5, 0, 0, -1}, view(3, 1, 5), 2}, 0, 5},
     // 1 + 2^-12 from the centre: outside the band 8u(|f| + r) even in float.

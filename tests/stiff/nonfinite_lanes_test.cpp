@@ -101,7 +101,7 @@ TYPED_TEST(NonFiniteLanes, OtherLanesAreBitwiseUnaffected) {
     std::string error;
     const auto* rf = stiff::referenced<T>(info, mode, error);
     ASSERT_NE(rf, nullptr) << error;
-    SCOPED_TRACE(std::string(numerics::to_string(mode)) + " seed " + std::to_string(numerics::default_seed(info.name, mode)));
+    SCOPED_TRACE(std::string(numerics::to_string(mode)) + " seed " + std::to_string(stiff::family_seed(info.name, mode)));
     for (const lanecast::Isa isa : lanecast::supported_isas())
         for (const auto q : {lanecast::Quadratic::stable, lanecast::Quadratic::textbook})
             for (std::size_t k = 0; k < rf->refs.size(); ++k) {

@@ -68,7 +68,7 @@ TEST(Overflow, FamilyNeverReturnsTheExitRoot) {
             for (const numerics::Path path : numerics::kAllPaths) {
                 if (!numerics::applicable(path, mode)) continue;
                 SCOPED_TRACE(std::string(numerics::to_string(mode)) + " " + numerics::to_string(path) + " seed " +
-                             std::to_string(numerics::default_seed(info.name, mode)));
+                             std::to_string(stiff::family_seed(info.name, mode)));
                 const auto s = numerics::evaluate<float>(*rf, q, lanecast::Isa::best, path);
                 ASSERT_TRUE(s.has_value()) << s.error();
                 EXPECT_EQ(s->hard_count(numerics::kExitRoot), 0u) << "exit roots returned";

@@ -6,6 +6,8 @@
 #include <lanecast/lanecast.hpp>
 #include <scalar_ref/scalar_ref.hpp>
 
+#include <accuracy_bounds.hpp>
+
 #include <memory>
 #include <vector>
 
@@ -46,7 +48,7 @@ template <class Real, class T>
 }
 
 /// Relative width of every ambiguity band (DESIGN.md §7).
-inline constexpr double kBand = 1e-4;
+inline constexpr double kBand = lanecast::bounds::kBand;
 
 /// The reference for a scene whose kernel runs in T: the same-precision world, a double world
 /// from the same T-rounded inputs, and the ambiguity band, evaluated in double:

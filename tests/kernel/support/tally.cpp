@@ -1,5 +1,7 @@
 #include "tally.hpp"
 
+#include <bound_report.hpp>
+
 #include <algorithm>
 #include <iostream>
 
@@ -27,6 +29,8 @@ std::string Tally::summary() const {
 
 void expect_within(const Tally& tally, const Bounds& b, const std::string& label) {
     std::cout << "[measured] " << label << ": " << tally.summary() << "\n";
+    lanecast::bounds::report_bound(label + " max", tally.max_error, b.max);
+    lanecast::bounds::report_bound(label + " p99.9", tally.quantile(0.999), b.p999);
     EXPECT_EQ(tally.mismatches, 0) << label;
     EXPECT_LE(tally.max_error, b.max) << label << ", worst: " << tally.worst;
     EXPECT_LE(tally.quantile(0.999), b.p999) << label;
