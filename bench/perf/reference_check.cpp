@@ -72,7 +72,7 @@ std::pair<double, double> t_error(const World& w, const Ray& ray, std::int32_t i
                 stable ? b::kMaxNormalizedStable : b::kMaxNormalizedTextbook};
     }
     const bool ortho = ray.d.x == 0 && ray.d.y == 0 && ray.d.z == -1;
-    if (!ortho) return {ulp_distance(t, ref_t), stable ? b::kGeneralStable.max : b::kGeneralTextbook.max};
+    if (!ortho) return {ulp_distance(t, ref_t), b::general_bound<double>(stable).max};
     if (!stable || s == nullptr) return {ulp_distance(t, ref_t), stable ? b::kOrthoStable.max : b::kOrthoTextbook.max};
     const double scale = norm(ray.o - s->get_center()) + s->get_radius();
     const double ulp = std::nextafter(scale, INFINITY) - scale;

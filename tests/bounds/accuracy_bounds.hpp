@@ -19,9 +19,18 @@ struct ErrorBound {
 inline constexpr double kBand = 1e-4;
 
 /// General rays, same precision and formulation: ulp distance of t
-/// (tests/kernel/equivalence_bounds.hpp).
-inline constexpr ErrorBound kGeneralStable{256, 4};
+/// (tests/kernel/equivalence_bounds.hpp). Seeds 1..30, every general entry point: stable max
+/// 118 ulp in float (26–118 per entry point), 35 in double (32–35), p99.9 ≤ 3; textbook max 1.
+inline constexpr ErrorBound kGeneralStableFloat{256, 4};
+inline constexpr ErrorBound kGeneralStableDouble{128, 4};
 inline constexpr ErrorBound kGeneralTextbook{2, 1};
+
+/// The general bound for precision T and formulation `stable`.
+template <class T>
+[[nodiscard]] constexpr const ErrorBound& general_bound(bool stable) {
+    if (!stable) return kGeneralTextbook;
+    return sizeof(T) == sizeof(float) ? kGeneralStableFloat : kGeneralStableDouble;
+}
 
 /// Direction exactly (0, 0, −1), same precision: stable in ulp(|o − c| + r) of the winning
 /// sphere (ulp of t for a plane); textbook bit for bit (tests/kernel/equivalence_coherent_test.cpp).

@@ -67,7 +67,7 @@ TYPED_TEST(EquivalenceCoherent, RandomSharedDirectionMatchesReference) {
             const double len = rng.log_uniform(0.1, 10);
             return Vec3{u.x * len, u.y * len, u.z * len};
         });
-        expect_within(tally, general_bounds(c.quadratic),
+        expect_within(tally, general_bounds<T>(c.quadratic),
                       std::string("equivalence coherent random-dir ") + precision_name<T>() + " " + describe(c));
     });
 }

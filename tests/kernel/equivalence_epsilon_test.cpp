@@ -45,7 +45,7 @@ TYPED_TEST(EquivalenceEpsilon, NonDefaultEpsilonMatchesReference) {
                     }
                 }
             }
-            expect_within(tally, general_bounds(c.quadratic),
+            expect_within(tally, general_bounds<T>(c.quadratic),
                           "equivalence epsilon=" + std::to_string(epsilon) + " " + precision_name<T>() + " " + describe(c));
         });
     }

@@ -41,7 +41,7 @@ TYPED_TEST(EquivalencePacket, SamePrecisionMatchesReference) {
                 }
             }
         });
-        expect_within(tally, general_bounds(c.quadratic),
+        expect_within(tally, general_bounds<T>(c.quadratic),
                       std::string("equivalence packet ") + precision_name<T>() + " " + describe(c));
     });
 }

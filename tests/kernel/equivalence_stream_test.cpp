@@ -48,7 +48,7 @@ TYPED_TEST(EquivalenceStream, MatchesReferenceAndPackets) {
             }
         });
         EXPECT_EQ(differ_from_packets, 0);
-        expect_within(tally, general_bounds(c.quadratic),
+        expect_within(tally, general_bounds<T>(c.quadratic),
                       std::string("equivalence stream ") + precision_name<T>() + " " + describe(c));
     });
 }

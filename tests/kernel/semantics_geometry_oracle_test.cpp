@@ -138,7 +138,7 @@ TYPED_TEST(GeometryOracle, PointsAndNormalsMatchScalarRefOnEveryEntryPoint) {
                         e.rescaled_t);
             lanecast::bounds::report_bound(label + " point", e.point, kPointBound);
             lanecast::bounds::report_bound(label + " normal", e.normal, kNormalBound);
-            const double t_bound = general_bounds(c.quadratic).max;
+            const double t_bound = general_bounds<T>(c.quadratic).max;
             lanecast::bounds::report_bound(label + " rescaled_t", e.rescaled_t, t_bound);
             EXPECT_LE(e.point, kPointBound) << label;
             EXPECT_LE(e.normal, kNormalBound) << label;

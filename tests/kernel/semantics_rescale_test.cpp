@@ -4,6 +4,7 @@
 // entry point (RayPacket, CoherentPacket, stream), ISA and formulation; float and double; lanes
 // that need rescaling mixed with ordinary, NaN, zero-direction and inactive lanes.
 #include "packets.hpp"
+#include "tally.hpp"
 #include "test_config.hpp"
 
 #include <cmath>
