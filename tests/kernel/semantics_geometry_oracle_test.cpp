@@ -26,8 +26,11 @@ TYPED_TEST_SUITE(GeometryOracle, RealTypes, RealTypeNames);
 constexpr int kPackets = 120;
 
 // Geometry errors outside the band, in units of u = ε/2 of T: hit point |Δp| / (u·S) and normal
-// |Δn|·r / (u·S) with S = |o| + t|d| + |c| + r (plane normals must be identical). Measured over
-// seeds 1..30 (tests/seed_sweep): see the report lines "geometry ... point/normal".
+// |Δn|·r / (u·S) with S = |o| + t|d| + |c| + r (plane normals must be identical). Maxima over
+// seeds 1..30 (tests/seed_sweep): float stable packet 21.6 / 21.3 (point / normal), coherent
+// 11.5 / 11.4; double stable ≤ 6.9; textbook ≤ 1.8 — one bound for all, 3× the largest. The t of
+// rescaled lanes is held to the general bound of the same solve (measured ≤ 26 ulp in float,
+// ≤ 8 in double, 1 textbook; a few hundred lanes per sweep sample the tail less deeply).
 constexpr double kPointBound = 64, kNormalBound = 64;
 
 // 2^-k that makes d·d subnormal or zero for |d| ~ 1 (float: 2^-70, double: 2^-540).

@@ -75,11 +75,12 @@ void compare(std::optional<double> min_textbook_rate, std::size_t max_textbook_b
 
 // Float: measured 25.3% (general), 25.9% (coherent), 22.1% (ortho) of the rays, almost all
 // of them at D/r ≥ 1e4 ((D/r)² ≥ 1e8 ≈ 1/u); stable: 0.
-TEST(FarSmall, FloatTextbookFailsStableDoesNot) { compare<float>(0.15, 12288); }
+// At most 4× the maximum over seeds 1..30 (2870 rays in one mode).
+TEST(FarSmall, FloatTextbookFailsStableDoesNot) { compare<float>(0.15, 11480); }
 
 // Double: textbook fails only where (D/r)² approaches 1/u = 9e15, i.e. beyond this family's
-// 1e7 (measured 0, 2 and 3 rays on the default seeds; at most 4× the maximum over seeds 1..30,
-// see tests/seed_sweep); its error is what shows it instead (next test). Stable: 0.
+// 1e7 (measured 0, 2 and 3 rays on the default seeds, at most 3 over seeds 1..30; asserted 4×
+// that); its error is what shows it instead (next test). Stable: 0.
 TEST(FarSmall, DoubleStableNeverFails) { compare<double>(std::nullopt, 12); }
 
 // Double textbook p99 error measured 1.35e7 u (general) against stable's 3.3 u: the
