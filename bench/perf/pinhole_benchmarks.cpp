@@ -79,7 +79,7 @@ void register_kernel(const std::string& name, const PinholeCase& pc, const Rende
             if (render_into(frame, s.scene, vp, opt) != Status::ok || render_image(image, s.scene, vp, opt) != Status::ok)
                 return "render failed";
             if (image.rgb != display(frame, vp.gamma).rgb) return "render_image differs from display(render_into(...))";
-            return check_pinhole(s, vp, pc.cam, frame, opt.precision == Precision::f32 ? kFloatTolerance : kDoubleTolerance);
+            return check_pinhole(s, vp, pc.cam, frame, kernel_tolerance(opt.precision, s.scene.quadratic()));
         });
         if (skip_on_error(st, error)) return;
         for (auto _ : st) {
@@ -163,7 +163,7 @@ void register_embree(const std::string& name, const PinholeCase& pc) {
         };
         const std::string& error = check_once(name, [&]() -> std::string {
             run();
-            return check_pinhole(s, vp, pc.cam, f, kFloatTolerance);
+            return check_pinhole(s, vp, pc.cam, f, Tolerance::embree());
         });
         if (skip_on_error(st, error)) return;
         for (auto _ : st) {

@@ -103,7 +103,7 @@ TYPED_TEST(QueryInterval, NearestAndOccludedMatchTheReference) {
                     const bool shadow = ref->shadow_hit_objects(rr, in.tmin, in.tmax);
                     // Same formulation and precision: ids equal, t within the general-ray ulp bound.
                     const bool same = sr.object_id == hits.id[l] && shadow == bit &&
-                                      (sr.object_id < 0 || double(ulp_distance(sr.t, hits.t[l])) <= general_bounds(cfg.quadratic).max);
+                                      (sr.object_id < 0 || double(ulp_distance(sr.t, hits.t[l])) <= general_bounds<T>(cfg.quadratic).max);
                     if (same) continue;
                     const lanecast::Hit<T> u = oracle.same_precision(r);
                     if (oracle.ambiguous(r) || u.id != unbounded.id[l] || u.t != unbounded.t[l]) { ++allowed; continue; }
