@@ -32,6 +32,7 @@ add_library(lanecast_kernel
   src/pinhole_render.cpp
   src/tracers.cpp
   src/render.cpp
+  src/memory_budget.cpp
   src/display.cpp
   ${lanecast_isa_sources})
 add_library(lanecast::kernel ALIAS lanecast_kernel)

@@ -19,6 +19,7 @@ add_custom_command(
 
 add_library(lanecast_scenefile STATIC
   src/atomic_file.cpp
+  src/temp_cleanup.cpp
   src/text_file.cpp
   src/json_fields.cpp
   src/scene_file.cpp

@@ -4,12 +4,15 @@
 #include "pinhole_render.hpp"
 #include "display_map.hpp"
 #include "tracers.hpp"
+#include "memory_budget.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <new>
 #include <string>
 
 namespace lanecast {
@@ -21,7 +24,8 @@ constexpr long long kMaxPixels = 1ll << 28;
 
 std::string check_view(const ViewPlane& vp, Precision p) {
     if (vp.hres <= 0 || vp.vres <= 0) return "view_plane: hres and vres must be > 0";
-    if (static_cast<long long>(vp.hres) * vp.vres > kMaxPixels) return "view_plane: more than 2^28 pixels";
+    if (static_cast<long long>(vp.hres) * vp.vres > kMaxPixels)
+        return "view_plane: more than 2^28 pixels (" + std::to_string(vp.hres) + "x" + std::to_string(vp.vres) + ")";
     if (!std::isfinite(vp.pixel_size) || !(vp.pixel_size > 0)) return "view_plane: pixel_size must be finite and > 0";
     if (!std::isfinite(vp.gamma) || !(vp.gamma > 0)) return "view_plane: gamma must be finite and > 0";
     if (!std::isfinite(vp.zw)) return "view_plane: zw must be finite";
@@ -33,15 +37,75 @@ std::string check_view(const ViewPlane& vp, Precision p) {
     return "";
 }
 
-// What every render entry checks: a valid view and options, a precision the scene was built for.
-Status admit(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt) {
-    if (!check_view(vp, opt.precision).empty() || opt.threads < 0) return Status::invalid_argument;
-    if (!detail::check_camera_for(opt.camera, vp, opt.precision == Precision::f32).empty()) return Status::invalid_argument;
-    const bool built = opt.precision == Precision::f32 ? m.has_float : m.has_double;
-    return built ? Status::ok : Status::unsupported_precision;
+int thread_count(const RenderOptions& opt) { return opt.threads > 0 ? opt.threads : omp_get_num_procs(); }
+
+// Requests below this size skip reading the limits (a few /proc reads would show in the timing
+// of small renders); if their allocation fails all the same, the bad_alloc is caught below.
+constexpr std::size_t kCheckAbove = std::size_t(64) << 20;
+
+// Bytes a render allocates (docs/design.md §17): the Frame (id 4 + t 8 + rgb 12 bytes a pixel)
+// and/or the image (3), plus the workspace of the hit pass — origins per padded column and row,
+// and per sphere its view terms, sort keys, tile rectangle and one tile-list entry. Spheres
+// listed in many tiles need more; that allocation is guarded by the catch alone.
+struct Need {
+    std::size_t output, workspace;
+    [[nodiscard]] std::size_t total() const noexcept { return output + workspace; }
+};
+
+Need bytes_needed(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, RenderOutput out) {
+    const std::size_t px = std::size_t(vp.hres) * std::size_t(vp.vres);
+    const bool frame = out == RenderOutput::frame || opt.tracer != Tracer::colour;
+    const std::size_t output = (frame ? 24 * px : 0) + (out == RenderOutput::image ? 3 * px : 0);
+    const std::size_t sz = opt.precision == Precision::f32 ? 4 : 8;
+    const std::size_t cols = (std::size_t(vp.hres) + 7) / 8, rows = (std::size_t(vp.vres) + 15) / 16;
+    const std::size_t workspace = (8 * cols + 16 * rows) * sz + 8 * cols * rows + scene.sphere_count() * (8 * sz + 48);
+    return {output, workspace};
 }
 
-int thread_count(const RenderOptions& opt) { return opt.threads > 0 ? opt.threads : omp_get_num_procs(); }
+std::string mib(std::size_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1 << 20));
+    return text;
+}
+
+const char* tracer_name(Tracer t) {
+    switch (t) {
+        case Tracer::colour: return "colour";
+        case Tracer::depth: return "depth";
+        case Tracer::normal: return "normal";
+        case Tracer::id: return "id";
+    }
+    return "?";
+}
+
+// What every render entry checks: a valid view and options, a precision the scene was built
+// for, and buffers that fit in the memory available. `message` is empty when admitted.
+struct Admission {
+    Status status;
+    std::string message;
+    std::size_t bytes;
+};
+
+Admission admit(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, RenderOutput out) {
+    if (std::string err = check_view(vp, opt.precision); !err.empty()) return {Status::invalid_argument, err, 0};
+    if (opt.threads < 0) return {Status::invalid_argument, "threads: must be >= 0", 0};
+    if (std::string err = detail::check_camera_for(opt.camera, vp, opt.precision == Precision::f32); !err.empty())
+        return {Status::invalid_argument, err, 0};
+    const Scene::Impl& m = scene.impl();
+    if (!(opt.precision == Precision::f32 ? m.has_float : m.has_double))
+        return {Status::unsupported_precision, std::string("render: ") + to_string(Status::unsupported_precision), 0};
+    const Need need = bytes_needed(scene, vp, opt, out);
+    if (need.total() <= kCheckAbove) return {Status::ok, {}, need.total()};
+    const detail::MemoryBudget budget = detail::available_memory();
+    const std::size_t reserve = budget.reserve(thread_count(opt));
+    if (budget.bytes >= reserve && budget.bytes - reserve >= need.total()) return {Status::ok, {}, need.total()};
+    return {Status::out_of_memory,
+            "render " + std::to_string(vp.hres) + "x" + std::to_string(vp.vres) + " (" + tracer_name(opt.tracer) +
+                " tracer, " + (opt.precision == Precision::f32 ? "float" : "double") + "): needs " + mib(need.total()) +
+                " (output " + mib(need.output) + ", workspace " + mib(need.workspace) + ") plus " + mib(reserve) +
+                " reserve, but " + mib(budget.bytes) + " is available (" + budget.source + ")",
+            need.total()};
+}
 
 void hit_pass(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt, const detail::HitTargets& out) {
     if (opt.camera.projection == Projection::pinhole) {
@@ -61,39 +125,55 @@ void hit_pass(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& op
 
 Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
     const Scene::Impl& m = scene.impl();
-    if (const Status s = admit(m, vp, opt); s != Status::ok) return s;
-    const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
-    frame.hres = vp.hres, frame.vres = vp.vres;
-    frame.id.resize(n), frame.t.resize(n), frame.rgb.resize(n);
-    hit_pass(m, vp, opt, {frame.t.data(), frame.id.data(), nullptr, nullptr});
-    detail::shade(m, vp, opt.camera, opt.tracer, thread_count(opt), frame);
+    if (const Status s = admit(scene, vp, opt, RenderOutput::frame).status; s != Status::ok) return s;
+    try {
+        const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
+        frame.hres = vp.hres, frame.vres = vp.vres;
+        frame.id.resize(n), frame.t.resize(n), frame.rgb.resize(n);
+        hit_pass(m, vp, opt, {frame.t.data(), frame.id.data(), nullptr, nullptr});
+        detail::shade(m, vp, opt.camera, opt.tracer, thread_count(opt), frame);
+    } catch (const std::bad_alloc&) {  // no allocation happens inside a parallel region
+        return Status::out_of_memory;
+    }
     return Status::ok;
 }
 
 Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, ToneMap tone) {
+    if (const Status s = admit(scene, vp, opt, RenderOutput::image).status; s != Status::ok) return s;
     if (opt.tracer != Tracer::colour) {
         Frame frame;
         if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok) return s;
-        image = display(frame, vp.gamma, tone);
+        try {
+            image = display(frame, vp.gamma, tone);
+        } catch (const std::bad_alloc&) {
+            return Status::out_of_memory;
+        }
         return Status::ok;
     }
     const Scene::Impl& m = scene.impl();
-    if (const Status s = admit(m, vp, opt); s != Status::ok) return s;
-    // Tone mapping and gamma act on each colour alone: map the palette, not the pixels.
-    const bool usual = vp.gamma == 1.0 && tone == ToneMap::max_to_one;
-    const std::vector<std::uint8_t> other = usual ? std::vector<std::uint8_t>{} : detail::display_palette(m.palette, vp.gamma, tone);
-    const std::vector<std::uint8_t>& palette8 = usual ? m.palette8 : other;
-    image.width = vp.hres, image.height = vp.vres;
-    image.rgb.resize(std::size_t(vp.hres) * std::size_t(vp.vres) * 3);
-    hit_pass(m, vp, opt, {nullptr, nullptr, palette8.data(), image.rgb.data()});
+    try {
+        // Tone mapping and gamma act on each colour alone: map the palette, not the pixels.
+        const bool usual = vp.gamma == 1.0 && tone == ToneMap::max_to_one;
+        const std::vector<std::uint8_t> other = usual ? std::vector<std::uint8_t>{} : detail::display_palette(m.palette, vp.gamma, tone);
+        const std::vector<std::uint8_t>& palette8 = usual ? m.palette8 : other;
+        image.width = vp.hres, image.height = vp.vres;
+        image.rgb.resize(std::size_t(vp.hres) * std::size_t(vp.vres) * 3);
+        hit_pass(m, vp, opt, {nullptr, nullptr, palette8.data(), image.rgb.data()});
+    } catch (const std::bad_alloc&) {
+        return Status::out_of_memory;
+    }
     return Status::ok;
 }
 
+Expected<std::size_t> check_render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, RenderOutput out) {
+    Admission a = admit(scene, vp, opt, out);
+    if (a.status != Status::ok) return Expected<std::size_t>::failure(std::move(a.message));
+    return a.bytes;
+}
+
 Expected<Frame> render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
-    if (const std::string err = check_view(vp, opt.precision); !err.empty()) return Expected<Frame>::failure(err);
-    if (opt.threads < 0) return Expected<Frame>::failure("threads: must be >= 0");
-    if (const std::string err = detail::check_camera_for(opt.camera, vp, opt.precision == Precision::f32); !err.empty())
-        return Expected<Frame>::failure(err);
+    if (Admission a = admit(scene, vp, opt, RenderOutput::frame); a.status != Status::ok)
+        return Expected<Frame>::failure(std::move(a.message));
     Frame frame;
     if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok)
         return Expected<Frame>::failure(std::string("render: ") + to_string(s));

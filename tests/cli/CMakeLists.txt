@@ -6,6 +6,7 @@ lanecast_add_test(scenefile_test
   builtin_scenes_test.cpp
   rays_csv_test.cpp
   atomic_file_test.cpp
+  output_faults_test.cpp
   png_writer_test.cpp
   npy_header_test.cpp
   npy_bytes.cpp
@@ -26,10 +27,15 @@ if(TARGET lanecast)
     cli_camera_test.cpp
     cli_query_test.cpp
     npy_bytes.cpp
+    cli_faults_test.cpp
     cli_run.cpp
     temp_dir.cpp
     png_read.cpp)
   target_link_libraries(cli_test PRIVATE PNG::PNG lanecast::scenefile)
   target_compile_definitions(cli_test PRIVATE LANECAST_EXE="$<TARGET_FILE:lanecast>")
   add_dependencies(cli_test lanecast)
+  if(LANECAST_BUILD_BENCH)  # the error report's outputs under a file-size limit
+    target_compile_definitions(cli_test PRIVATE LANECAST_REPORT_EXE="$<TARGET_FILE:lanecast_error_report>")
+    add_dependencies(cli_test lanecast_error_report)
+  endif()
 endif()

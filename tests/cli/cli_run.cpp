@@ -7,10 +7,10 @@
 
 namespace lanecast::testing {
 
-RunResult CliTest::run(const std::string& args) const {
+RunResult CliTest::run(const std::string& args, const std::string& prefix) const {
     const std::string out = capture_.file("stdout");
     const std::string err = capture_.file("stderr");
-    const std::string command = "cd '" + dir.path().string() + "' && '" LANECAST_EXE "' " + args + " >'" +
+    const std::string command = "cd '" + dir.path().string() + "' && " + prefix + " '" LANECAST_EXE "' " + args + " >'" +
                                 out + "' 2>'" + err + "'";
     const int raw = std::system(command.c_str());
     RunResult r;

@@ -22,8 +22,9 @@ struct RunResult {
 /// dir.entries() shows exactly the files the tool left.
 class CliTest : public ::testing::Test {
 protected:
-    /// Runs `lanecast ARGS` in dir (ARGS is passed through /bin/sh: no spaces in paths).
-    RunResult run(const std::string& args) const;
+    /// Runs `PREFIX lanecast ARGS` in dir (passed through /bin/sh: no spaces in paths); PREFIX is
+    /// e.g. "prlimit --fsize=2000".
+    RunResult run(const std::string& args, const std::string& prefix = "") const;
 
     /// The lines of `text` without their newlines.
     static std::vector<std::string> lines(const std::string& text);

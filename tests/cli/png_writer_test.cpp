@@ -53,7 +53,7 @@ TEST(PngWriter, LibpngWriteErrorIsCaught) {
     const auto err = write_png(read_only, gradient(8, 8), "ro.png");
     std::fclose(read_only);
     ASSERT_TRUE(err);
-    EXPECT_EQ(*err, "ro.png: Write Error");
+    EXPECT_EQ(*err, "ro.png: Write Error: Bad file descriptor");
 }
 
 TEST(PngWriter, MissingDirectoryIsAnError) {

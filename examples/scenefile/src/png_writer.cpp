@@ -2,7 +2,9 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <csetjmp>
+#include <cstring>
 #include <cstddef>
 #include <cstdio>
 #include <vector>
@@ -13,10 +15,12 @@ namespace {
 /// Where libpng's error callback leaves its message before longjmp-ing back to write_rows.
 struct PngErrorSink {
     char message[256] = "libpng error";
+    int os_error = 0;  ///< errno when libpng gave up (its "Write Error" follows a failed fwrite)
 };
 
 void on_png_error(png_structp png, png_const_charp message) {
     auto* sink = static_cast<PngErrorSink*>(png_get_error_ptr(png));
+    sink->os_error = errno;
     std::snprintf(sink->message, sizeof sink->message, "%s", message);
     png_longjmp(png, 1);
 }
@@ -57,6 +61,7 @@ Error write_png(std::FILE* out, const Image8& image, const std::string& label) {
     const bool ok = have_info && write_rows(png, info, out, image, rows.data());
     png_destroy_write_struct(&png, have_info ? &info : nullptr);  // also nulls png and info
     if (!have_info) return label + ": cannot initialise libpng";
+    if (!ok && sink.os_error != 0) return label + ": " + sink.message + ": " + std::strerror(sink.os_error);
     if (!ok) return label + ": " + sink.message;
     return std::nullopt;
 }

@@ -89,10 +89,27 @@ struct Image8 {
     std::vector<std::uint8_t> rgb;
 };
 
+/// Which buffers a render call fills: a Frame (render, render_into) or an Image8 (render_image).
+enum class RenderOutput { frame, image };
+
+/// Whether a render can run, checked before anything is allocated (docs/design.md §17): the
+/// view and options are validated as render() does, then the bytes the call would allocate —
+/// the Frame (24 bytes a pixel) and/or the image (3 bytes a pixel) plus the hit pass's workspace —
+/// are compared with the memory available to the process: the tightest of RLIMIT_AS (less the
+/// address space in use, and less 72 MiB per worker thread for its stack and malloc arena),
+/// RLIMIT_DATA, the cgroup's memory.max and MemAvailable, less 32 MiB. Requests of 64 MiB or
+/// less are not compared. Returns the estimate, or a one-line message naming the request and its
+/// needs, e.g. "render 12000x12000 (depth tracer, float): needs 3296.0 MiB (...) but 612.4 MiB is
+/// available (RLIMIT_AS)". Every render entry runs this check; an allocation that fails all the
+/// same is reported as Status::out_of_memory, never as an exception.
+[[nodiscard]] Expected<std::size_t> check_render(const Scene& scene, const ViewPlane& vp,
+                                                 const RenderOptions& opt = {},
+                                                 RenderOutput out = RenderOutput::frame);
+
 /// Renders `scene` through `vp` with `opt.camera`. Fails with a message on an invalid view plane
 /// (hres, vres > 0, pixel_size finite > 0, gamma finite > 0, zw finite; for float, pixel
-/// size and origins within float's range), an invalid camera (check_camera) or an
-/// unsupported precision. render_into and render_image return Status::invalid_argument then.
+/// size and origins within float's range), an invalid camera (check_camera), an
+/// unsupported precision or buffers beyond the memory available (see check_render). render_into and render_image return Status::invalid_argument then.
 [[nodiscard]] Expected<Frame> render(const Scene& scene, const ViewPlane& vp,
                                      const RenderOptions& opt = {});
 

@@ -14,6 +14,7 @@ enum class Status {
     unsupported_precision,  ///< the scene was not built for this precision (see SceneBuilder::build)
     size_mismatch,          ///< stream input and output spans differ in length
     invalid_argument,       ///< e.g. a view plane with hres <= 0
+    out_of_memory,          ///< the buffers would exceed the memory available (see check_render)
 };
 
 /// A short English description of `s`, e.g. "scene not built for float queries".

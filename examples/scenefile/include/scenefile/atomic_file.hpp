@@ -15,7 +15,12 @@ namespace lanecast::scenefile {
 using Error = std::optional<std::string>;
 
 /// A temporary file "<target>.tmp-XXXXXX" that replaces `target` on commit() and is removed
-/// otherwise (on destruction without commit, e.g. when a later step failed).
+/// otherwise (on destruction without commit, e.g. when a later step failed). SIGINT, SIGTERM and
+/// SIGHUP remove it too (then end the process by that signal), and SIGXFSZ is ignored so a file-size
+/// limit makes the write fail instead of killing the process (docs/design.md §17): the process's
+/// first create() installs this when those signals have their default action. A target that
+/// exists and is neither a regular file nor a directory (a device such as /dev/full, a FIFO) is
+/// written in place.
 class AtomicFile {
 public:
     /// Creates the temporary file (mode 0666 & ~umask). Error: "TARGET: cannot create ...".
@@ -36,12 +41,13 @@ public:
     [[nodiscard]] Error commit();
 
 private:
-    AtomicFile(std::string target, std::string temp, std::FILE* file) noexcept;
+    AtomicFile(std::string target, std::string temp, std::FILE* file, int slot) noexcept;
     void discard() noexcept;
 
     std::string target_;
     std::string temp_;
     std::FILE* file_ = nullptr;
+    int slot_ = -1;  ///< the temporary file's entry in the signal-cleanup table, or -1
 };
 
 /// Writes `contents` to `path` through an AtomicFile.
