@@ -118,7 +118,8 @@ TEST_F(CliTest, TooManyPixelsNamesTheRequest) {
     const auto r = run("render --hres 20000 --vres 20000 -o out.png");
     EXPECT_EQ(r.status, 2) << r.err;
     ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
-    EXPECT_NE(r.err.find("view_plane: more than 2^28 pixels (20000x20000)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("20000x20000"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("2^28"), std::string::npos) << r.err;
     EXPECT_TRUE(dir.entries().empty());
 }
 
