@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(lanecast VERSION 0.1.0 LANGUAGES CXX)
+project(lanecast VERSION 0.2.0 LANGUAGES CXX)
 
 option(LANECAST_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(LANECAST_BUILD_BENCH "Build the benchmarks and the error report" ${PROJECT_IS_TOP_LEVEL})

@@ -7,13 +7,16 @@
 #include "embree_engine.hpp"
 
 #include <benchmark/benchmark.h>
+#include <lanecast/version.hpp>
 
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 
 #include <unistd.h>
 
 int main(int argc, char** argv) {
+    if (argc == 2 && std::string_view(argv[1]) == "--version") return std::puts(lanecast::version_text().c_str()) < 0;
     // OpenMP workers that sleep between renders take ~1 ms to wake on this kind of VM, more
     // than a whole 2-thread render. libgomp reads its wait policy when it is loaded, so unless
     // the caller chose one, run again with spinning workers (README, Performance).

@@ -5,6 +5,7 @@
 #include "report_rows.hpp"
 #include "variants.hpp"
 
+#include <lanecast/version.hpp>
 #include <scenefile/atomic_file.hpp>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     CLI::App app{"Error against run time for every lanecast kernel variant (DESIGN.md §8)."};
     std::string out_dir, isa_name = "best";
     int repetitions = 7;
+    app.set_version_flag("--version", lanecast::version_text(), "Print the version and this CPU's ISAs, then exit");
     app.add_option("--out", out_dir, "Directory for error_vs_time.csv and error_vs_time.svg");
     app.add_option("--repetitions", repetitions, "Timing samples per variant; the median is reported")
         ->check(CLI::Range(1, 1000));

@@ -1,9 +1,15 @@
-// A host application: build a scene, cast one packet of 8 rays, print the hits.
+// A host application: check the library's version, build a scene, cast one packet of 8 rays,
+// print the hits; then show that a bad scene fails with a code a host can branch on.
 #include <lanecast/lanecast.hpp>
 
 #include <cstdio>
+#include <cstring>
 
 int main() {
+    // The headers' version against the library's: they differ only if a shared liblanecast
+    // other than the one compiled against was loaded.
+    std::printf("lanecast %s (headers %s)\n", lanecast::version(), LANECAST_VERSION_STRING);
+    if (std::strcmp(lanecast::version(), LANECAST_VERSION_STRING) != 0) return 1;
     auto scene = lanecast::SceneBuilder()
                      .add(lanecast::SphereDesc{{0, 0, 0}, 1.0, {1, 0, 0}})
                      .add(lanecast::PlaneDesc{{0, -1, 0}, {0, 1, 0}, {0, 1, 0}})
@@ -25,4 +31,8 @@ int main() {
     if (scene->intersect(rays, hits) != lanecast::Status::ok) return 1;
     for (int i = 0; i < 8; ++i) std::printf("ray %d: id %d t %.9g\n", i, int(hits.id[i]), double(hits.t[i]));
     std::printf("%s\n", scene->describe().c_str());
+
+    const auto bad = lanecast::SceneBuilder().add(lanecast::SphereDesc{{0, 0, 0}, -1.0}).build();
+    if (bad || bad.code() != lanecast::ErrorCode::invalid_object) return 1;
+    std::printf("bad scene: %s: %s\n", lanecast::to_string(bad.code()), bad.error().c_str());
 }

@@ -18,5 +18,7 @@ target_link_libraries(lanecast PRIVATE lanecast::scenefile lanecast::kernel CLI1
 
 if(LANECAST_BUILD_EXAMPLES)
   include(GNUInstallDirs)
+  # Finds an installed shared liblanecast next to it: <prefix>/bin/../lib (docs/design.md §15).
+  set_target_properties(lanecast PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS lanecast RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

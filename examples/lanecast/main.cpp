@@ -3,6 +3,8 @@
 /// error (including command-line errors), with one line "lanecast: ..." on stderr.
 #include "commands.hpp"
 
+#include <lanecast/version.hpp>
+
 #include <exception>
 #include <memory>
 #include <vector>
@@ -11,6 +13,7 @@ int main(int argc, char** argv) {
     using namespace lanecast::cli;
     CLI::App app{"Orthographic ray casting of spheres and planes (lanecast kernel).", "lanecast"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", lanecast::version_text(), "Print the version and this CPU's ISAs, then exit");
     std::vector<std::unique_ptr<Command>> commands;
     commands.push_back(add_render_command(app));
     commands.push_back(add_cast_command(app));
@@ -18,7 +21,7 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        if (e.get_exit_code() == 0) return app.exit(e);  // --help
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
         if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-')
             return fail("unknown subcommand \"" + std::string(argv[1]) + "\" (expected render, cast or scenes)");
         return fail(std::string(e.what()) + " (see lanecast --help)");

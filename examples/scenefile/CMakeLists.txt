@@ -34,8 +34,17 @@ add_library(lanecast_scenefile STATIC
   src/png_writer.cpp
   ${lanecast_scene_data})
 add_library(lanecast::scenefile ALIAS lanecast_scenefile)
-target_include_directories(lanecast_scenefile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(lanecast_scenefile
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(lanecast_scenefile PROPERTIES EXPORT_NAME scenefile POSITION_INDEPENDENT_CODE ON)
 target_compile_features(lanecast_scenefile PUBLIC cxx_std_20)
 target_link_libraries(lanecast_scenefile PUBLIC lanecast::kernel
-  PRIVATE nlohmann_json::nlohmann_json PNG::PNG lanecast::warnings)
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG $<BUILD_INTERFACE:lanecast::warnings>)
+
+# Installed as lanecast::scenefile in the lanecast package (lanecastConfig.cmake loads it and
+# finds nlohmann_json and PNG), so hosts read the same scene files, rays CSV and PNGs.
+include(GNUInstallDirs)
+install(TARGETS lanecast_scenefile EXPORT lanecastScenefileTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/scenefile DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT lanecastScenefileTargets NAMESPACE lanecast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lanecast)

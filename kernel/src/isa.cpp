@@ -48,15 +48,15 @@ Expected<Isa> resolve_isa(Isa requested) {
             if (v == "sse4.2") requested = Isa::sse4_2;
             else if (v == "avx2") requested = Isa::avx2;
             else if (v == "avx512") requested = Isa::avx512;
-            else return Expected<Isa>::failure("LANECAST_ISA: unknown ISA \"" + v + "\" (sse4.2, avx2 or avx512)");
+            else return Expected<Isa>::failure(ErrorCode::unsupported_isa, "LANECAST_ISA: unknown ISA \"" + v + "\" (sse4.2, avx2 or avx512)");
         } else {
             const std::vector<Isa> all = supported_isas();
-            if (all.empty()) return Expected<Isa>::failure("this CPU lacks SSE4.2, the least lanecast needs");
+            if (all.empty()) return Expected<Isa>::failure(ErrorCode::unsupported_isa, "this CPU lacks SSE4.2, the least lanecast needs");
             return all.back();
         }
     }
     if (!cpu_has(requested))
-        return Expected<Isa>::failure(std::string("ISA ") + to_string(requested) + " is not supported by this CPU");
+        return Expected<Isa>::failure(ErrorCode::unsupported_isa, std::string("ISA ") + to_string(requested) + " is not supported by this CPU");
     return requested;
 }
 

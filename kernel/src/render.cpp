@@ -22,19 +22,27 @@ namespace {
 // Frames up to 2^28 pixels (16384²): beyond that, sizes would overflow int arithmetic.
 constexpr long long kMaxPixels = 1ll << 28;
 
-std::string check_view(const ViewPlane& vp, Precision p) {
-    if (vp.hres <= 0 || vp.vres <= 0) return "view_plane: hres and vres must be > 0";
+// What is wrong with a request, or code none with an empty message when it is valid.
+struct Problem {
+    ErrorCode code = ErrorCode::none;
+    std::string message;
+    [[nodiscard]] bool empty() const noexcept { return code == ErrorCode::none; }
+};
+
+Problem check_view(const ViewPlane& vp, Precision p) {
+    const ErrorCode bad = ErrorCode::invalid_view;
+    if (vp.hres <= 0 || vp.vres <= 0) return {bad, "view_plane: hres and vres must be > 0"};
     if (static_cast<long long>(vp.hres) * vp.vres > kMaxPixels)
-        return "view_plane: more than 2^28 pixels (" + std::to_string(vp.hres) + "x" + std::to_string(vp.vres) + ")";
-    if (!std::isfinite(vp.pixel_size) || !(vp.pixel_size > 0)) return "view_plane: pixel_size must be finite and > 0";
-    if (!std::isfinite(vp.gamma) || !(vp.gamma > 0)) return "view_plane: gamma must be finite and > 0";
-    if (!std::isfinite(vp.zw)) return "view_plane: zw must be finite";
+        return {bad, "view_plane: more than 2^28 pixels (" + std::to_string(vp.hres) + "x" + std::to_string(vp.vres) + ")"};
+    if (!std::isfinite(vp.pixel_size) || !(vp.pixel_size > 0)) return {bad, "view_plane: pixel_size must be finite and > 0"};
+    if (!std::isfinite(vp.gamma) || !(vp.gamma > 0)) return {bad, "view_plane: gamma must be finite and > 0"};
+    if (!std::isfinite(vp.zw)) return {bad, "view_plane: zw must be finite"};
     // Pixel origins reach s·max(hres, vres)/2 and the pixel size itself must be a float: else
     // origins become inf or NaN (rays beyond 1.8e19 merely miss or give the entry root, §6).
     const double reach = std::fmax(std::fabs(vp.zw), vp.pixel_size * std::max(1.0, 0.5 * std::max(vp.hres, vp.vres)));
     if (p == Precision::f32 && reach > double(std::numeric_limits<float>::max()))
-        return "view_plane: pixel origins beyond float's range (render in double)";
-    return "";
+        return {ErrorCode::beyond_float_range, "view_plane: pixel origins beyond float's range (render in double)"};
+    return {};
 }
 
 int thread_count(const RenderOptions& opt) { return opt.threads > 0 ? opt.threads : omp_get_num_procs(); }
@@ -82,24 +90,30 @@ const char* tracer_name(Tracer t) {
 // for, and buffers that fit in the memory available. `message` is empty when admitted.
 struct Admission {
     Status status;
+    ErrorCode code;
     std::string message;
     std::size_t bytes;
 };
 
 Admission admit(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, RenderOutput out) {
-    if (std::string err = check_view(vp, opt.precision); !err.empty()) return {Status::invalid_argument, err, 0};
-    if (opt.threads < 0) return {Status::invalid_argument, "threads: must be >= 0", 0};
+    if (Problem err = check_view(vp, opt.precision); !err.empty())
+        return {Status::invalid_argument, err.code, std::move(err.message), 0};
+    if (opt.threads < 0) return {Status::invalid_argument, ErrorCode::invalid_argument, "threads: must be >= 0", 0};
+    if (std::string err = check_camera(opt.camera); !err.empty())
+        return {Status::invalid_argument, ErrorCode::invalid_camera, err, 0};
+    // A camera check_camera accepts fails check_camera_for only on float's range.
     if (std::string err = detail::check_camera_for(opt.camera, vp, opt.precision == Precision::f32); !err.empty())
-        return {Status::invalid_argument, err, 0};
+        return {Status::invalid_argument, ErrorCode::beyond_float_range, err, 0};
     const Scene::Impl& m = scene.impl();
     if (!(opt.precision == Precision::f32 ? m.has_float : m.has_double))
-        return {Status::unsupported_precision, std::string("render: ") + to_string(Status::unsupported_precision), 0};
+        return {Status::unsupported_precision, ErrorCode::unsupported_precision,
+                std::string("render: ") + to_string(Status::unsupported_precision), 0};
     const Need need = bytes_needed(scene, vp, opt, out);
-    if (need.total() <= kCheckAbove) return {Status::ok, {}, need.total()};
+    if (need.total() <= kCheckAbove) return {Status::ok, ErrorCode::none, {}, need.total()};
     const detail::MemoryBudget budget = detail::available_memory();
     const std::size_t reserve = budget.reserve(thread_count(opt));
-    if (budget.bytes >= reserve && budget.bytes - reserve >= need.total()) return {Status::ok, {}, need.total()};
-    return {Status::out_of_memory,
+    if (budget.bytes >= reserve && budget.bytes - reserve >= need.total()) return {Status::ok, ErrorCode::none, {}, need.total()};
+    return {Status::out_of_memory, ErrorCode::out_of_memory,
             "render " + std::to_string(vp.hres) + "x" + std::to_string(vp.vres) + " (" + tracer_name(opt.tracer) +
                 " tracer, " + (opt.precision == Precision::f32 ? "float" : "double") + "): needs " + mib(need.total()) +
                 " (output " + mib(need.output) + ", workspace " + mib(need.workspace) + ") plus " + mib(reserve) +
@@ -167,17 +181,22 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
 
 Expected<std::size_t> check_render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, RenderOutput out) {
     Admission a = admit(scene, vp, opt, out);
-    if (a.status != Status::ok) return Expected<std::size_t>::failure(std::move(a.message));
+    if (a.status != Status::ok) return Expected<std::size_t>::failure(a.code, std::move(a.message));
     return a.bytes;
 }
 
-Expected<Frame> render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
+// A function-try-block: an allocation failure anywhere (the Frame's own vectors included)
+// becomes an out_of_memory failure, never an exception at the host.
+Expected<Frame> render(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) try {
     if (Admission a = admit(scene, vp, opt, RenderOutput::frame); a.status != Status::ok)
-        return Expected<Frame>::failure(std::move(a.message));
+        return Expected<Frame>::failure(a.code, std::move(a.message));
     Frame frame;
     if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok)
-        return Expected<Frame>::failure(std::string("render: ") + to_string(s));
+        return Expected<Frame>::failure(s == Status::out_of_memory ? ErrorCode::out_of_memory : ErrorCode::other,
+                                        std::string("render: ") + to_string(s));
     return frame;
+} catch (const std::bad_alloc&) {
+    return Expected<Frame>::failure(ErrorCode::out_of_memory, "render: out of memory");
 }
 
 }  // namespace lanecast

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 namespace lanecast {
@@ -36,27 +38,33 @@ bool valid_color(const Color& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && c.r >= 0 && c.g >= 0 && c.b >= 0;
 }
 
+// The first problem with an object: its code and message (code none when it is valid).
+struct Problem {
+    ErrorCode code = ErrorCode::none;
+    std::string message;
+};
+
 std::string where(std::size_t id, bool sphere) {
     return "object " + std::to_string(id) + (sphere ? " (sphere): " : " (plane): ");
 }
 
-// The first problem with object `id`, or "" if it is valid.
-std::string check(std::size_t id, const SphereDesc& s, bool want_float) {
-    if (!finite3(s.center)) return where(id, true) + "center: must be finite";
-    if (!std::isfinite(s.radius) || !(s.radius > 0)) return where(id, true) + "radius: must be finite and > 0";
-    if (!valid_color(s.color)) return where(id, true) + "color: components must be finite and >= 0";
+// The first problem with object `id`, or a Problem with code none if it is valid.
+Problem check(std::size_t id, const SphereDesc& s, bool want_float) {
+    if (!finite3(s.center)) return {ErrorCode::invalid_object, where(id, true) + "center: must be finite"};
+    if (!std::isfinite(s.radius) || !(s.radius > 0)) return {ErrorCode::invalid_object, where(id, true) + "radius: must be finite and > 0"};
+    if (!valid_color(s.color)) return {ErrorCode::invalid_object, where(id, true) + "color: components must be finite and >= 0"};
     if (want_float && (max_abs(s.center) + s.radius > kFloatSquareLimit))
-        return where(id, true) + "center/radius: beyond 1.8e19, overflows float when squared (build for double only)";
-    return "";
+        return {ErrorCode::beyond_float_range, where(id, true) + "center/radius: beyond 1.8e19, overflows float when squared (build for double only)"};
+    return {};
 }
 
-std::string check(std::size_t id, const PlaneDesc& p, bool want_float) {
-    if (!finite3(p.point)) return where(id, false) + "point: must be finite";
-    if (!finite3(p.normal) || !(max_abs(p.normal) > 0)) return where(id, false) + "normal: must be non-zero and finite";
-    if (!valid_color(p.color)) return where(id, false) + "color: components must be finite and >= 0";
+Problem check(std::size_t id, const PlaneDesc& p, bool want_float) {
+    if (!finite3(p.point)) return {ErrorCode::invalid_object, where(id, false) + "point: must be finite"};
+    if (!finite3(p.normal) || !(max_abs(p.normal) > 0)) return {ErrorCode::invalid_object, where(id, false) + "normal: must be non-zero and finite"};
+    if (!valid_color(p.color)) return {ErrorCode::invalid_object, where(id, false) + "color: components must be finite and >= 0"};
     if (want_float && max_abs(p.point) > kFloatSquareLimit)
-        return where(id, false) + "point: beyond 1.8e19, overflows float when squared (build for double only)";
-    return "";
+        return {ErrorCode::beyond_float_range, where(id, false) + "point: beyond 1.8e19, overflows float when squared (build for double only)"};
+    return {};
 }
 
 // Never-hit entries after the last sphere: the paired kernels read objects i and i + 1, and a
@@ -100,16 +108,17 @@ void fill(detail::SoaArrays<T>& a, const Scene::Impl& m,
 
 }  // namespace
 
-Expected<Scene> SceneBuilder::build(Precisions p) const {
+// A function-try-block: std::bad_alloc anywhere in the build becomes a failure (§15, §17).
+Expected<Scene> SceneBuilder::build(Precisions p) const try {
     const bool want_float = p != Precisions::double_only;
-    if (!std::isfinite(epsilon_) || epsilon_ < 0) return Expected<Scene>::failure("epsilon: must be finite and >= 0");
-    if (!valid_color(background_)) return Expected<Scene>::failure("background: components must be finite and >= 0");
+    if (!std::isfinite(epsilon_) || epsilon_ < 0) return Expected<Scene>::failure(ErrorCode::invalid_argument, "epsilon: must be finite and >= 0");
+    if (!valid_color(background_)) return Expected<Scene>::failure(ErrorCode::invalid_argument, "background: components must be finite and >= 0");
     if (objects_.size() > kMaxObjects)
-        return Expected<Scene>::failure("objects: more than 2^31 - 1 objects (ids are 32-bit)");
+        return Expected<Scene>::failure(ErrorCode::too_many_objects, "objects: more than 2^31 - 1 objects (ids are 32-bit)");
     if (want_float && objects_.size() > kFloatMaxObjects)
-        return Expected<Scene>::failure("objects: more than 2^31 - 2^24 objects cannot be answered in float (build for double only)");
+        return Expected<Scene>::failure(ErrorCode::too_many_objects, "objects: more than 2^31 - 2^24 objects cannot be answered in float (build for double only)");
     auto isa = detail::resolve_isa(isa_);
-    if (!isa) return Expected<Scene>::failure(isa.error());
+    if (!isa) return Expected<Scene>::failure(isa.code(), isa.error());
 
     auto impl = std::make_shared<Scene::Impl>();
     const std::size_t n_planes = std::size_t(std::count_if(objects_.begin(), objects_.end(), [](const Object& o) { return !o.is_sphere; }));
@@ -118,8 +127,8 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
     impl->plane_desc.reserve(n_planes);
     for (std::size_t id = 0; id < objects_.size(); ++id) {
         const Object& o = objects_[id];
-        const std::string err = o.is_sphere ? check(id, o.sphere, want_float) : check(id, o.plane, want_float);
-        if (!err.empty()) return Expected<Scene>::failure(err);
+        const Problem err = o.is_sphere ? check(id, o.sphere, want_float) : check(id, o.plane, want_float);
+        if (err.code != ErrorCode::none) return Expected<Scene>::failure(err.code, err.message);
         if (o.is_sphere) {
             impl->slot.push_back(std::uint32_t(impl->sphere_desc.size()));
             impl->sphere_desc.push_back(o.sphere);
@@ -161,6 +170,10 @@ Expected<Scene> SceneBuilder::build(Precisions p) const {
     if (impl->has_double) fill(impl->f64, *impl, spheres, planes, epsilon_);
     if (impl->accel == Accel::bvh) impl->f32.view.bvh = impl->f64.view.bvh = &impl->bvh;
     return Scene(std::move(impl));
+} catch (const std::bad_alloc&) {
+    return Expected<Scene>::failure(ErrorCode::out_of_memory, "scene: out of memory while building");
+} catch (const std::length_error&) {
+    return Expected<Scene>::failure(ErrorCode::out_of_memory, "scene: too large to allocate");
 }
 
 }  // namespace lanecast

@@ -28,6 +28,7 @@ if(TARGET lanecast)
     cli_query_test.cpp
     npy_bytes.cpp
     cli_faults_test.cpp
+    cli_version_test.cpp
     cli_run.cpp
     temp_dir.cpp
     png_read.cpp)

@@ -56,3 +56,6 @@ lanecast_add_test(kernel_pinhole_test
   pinhole_random_test.cpp
   query_interval_test.cpp)
 target_link_libraries(kernel_pinhole_test PRIVATE lanecast_kernel_test_support lanecast::scenefile)
+
+# ErrorCode on every failure site, Expected::value() on a failure, out of memory (docs/design.md §15).
+lanecast_add_test(kernel_error_codes_test error_codes_test.cpp)

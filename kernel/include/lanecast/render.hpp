@@ -65,7 +65,7 @@ struct RenderOptions {
 /// Why `camera` cannot render (one line, e.g. "camera: eye equals look_at"), or "" when it can.
 /// A pinhole camera is refused when e = l, up is zero, not finite or parallel to w, any
 /// coordinate is not finite, or d or z is not finite and > 0.
-[[nodiscard]] std::string check_camera(const Camera& camera);
+[[nodiscard]] LANECAST_API std::string check_camera(const Camera& camera);
 
 /// The ray of pixel (row, column) of a pinhole view in precision T (float or double), exactly
 /// as the renderer casts it: u, v, w computed in double and rounded to T; x and y computed in
@@ -73,7 +73,7 @@ struct RenderOptions {
 /// component (d·w rounded from double), a = (Dx² + Dy²) + Dz², direction D · (1/√a).
 /// Precondition: check_camera(camera) is empty and the view plane is valid.
 template <class T>
-[[nodiscard]] Ray<T> pinhole_ray(const PinholeCamera& camera, const ViewPlane& vp, int row, int column);
+[[nodiscard]] LANECAST_API Ray<T> pinhole_ray(const PinholeCamera& camera, const ViewPlane& vp, int row, int column);
 
 /// The per-pixel result of a render, row 0 = bottom row, left to right.
 struct Frame {
@@ -102,29 +102,33 @@ enum class RenderOutput { frame, image };
 /// needs, e.g. "render 12000x12000 (depth tracer, float): needs 3296.0 MiB (...) but 612.4 MiB is
 /// available (RLIMIT_AS)". Every render entry runs this check; an allocation that fails all the
 /// same is reported as Status::out_of_memory, never as an exception.
-[[nodiscard]] Expected<std::size_t> check_render(const Scene& scene, const ViewPlane& vp,
-                                                 const RenderOptions& opt = {},
-                                                 RenderOutput out = RenderOutput::frame);
+[[nodiscard]] LANECAST_API Expected<std::size_t> check_render(const Scene& scene, const ViewPlane& vp,
+                                                              const RenderOptions& opt = {},
+                                                              RenderOutput out = RenderOutput::frame);
 
 /// Renders `scene` through `vp` with `opt.camera`. Fails with a message on an invalid view plane
 /// (hres, vres > 0, pixel_size finite > 0, gamma finite > 0, zw finite; for float, pixel
 /// size and origins within float's range), an invalid camera (check_camera), an
-/// unsupported precision or buffers beyond the memory available (see check_render). render_into and render_image return Status::invalid_argument then.
-[[nodiscard]] Expected<Frame> render(const Scene& scene, const ViewPlane& vp,
+/// unsupported precision or buffers beyond the memory available (see check_render).
+/// render_into and render_image return Status::invalid_argument, unsupported_precision or
+/// out_of_memory then. Codes: invalid_view, beyond_float_range (float origins: render in
+/// double), invalid_camera, invalid_argument (threads < 0), unsupported_precision,
+/// out_of_memory. Never throws.
+[[nodiscard]] LANECAST_API Expected<Frame> render(const Scene& scene, const ViewPlane& vp,
                                      const RenderOptions& opt = {});
 
-/// Same, reusing `frame`'s buffers.
-[[nodiscard]] Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp,
+/// Same, reusing `frame`'s buffers. Status::out_of_memory when a buffer cannot be allocated.
+[[nodiscard]] LANECAST_API Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp,
                                  const RenderOptions& opt = {});
 
 /// Renders straight to display bytes: for the colour tracer the hit pass writes each pixel's
 /// tone-mapped, gamma-corrected colour (mapped once per object) without a Frame — the fast path
 /// when only the picture is wanted. Other tracers go through render_into and display.
 /// Equal to display(render(...), vp.gamma, tone) byte for byte.
-[[nodiscard]] Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp,
+[[nodiscard]] LANECAST_API Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp,
                                   const RenderOptions& opt = {}, ToneMap tone = ToneMap::max_to_one);
 
 /// Tone map, gamma (when != 1), then c ↦ (int)(255 c) per component; rows flipped to top first.
-[[nodiscard]] Image8 display(const Frame& frame, double gamma, ToneMap tone = ToneMap::max_to_one);
+[[nodiscard]] LANECAST_API Image8 display(const Frame& frame, double gamma, ToneMap tone = ToneMap::max_to_one);
 
 }  // namespace lanecast

@@ -1,6 +1,7 @@
 #pragma once
 /// \file scene.hpp
 /// Scene description, validation and the immutable scene that answers ray queries.
+#include <lanecast/export.hpp>
 #include <lanecast/packet.hpp>
 #include <lanecast/status.hpp>
 #include <lanecast/vec3.hpp>
@@ -28,9 +29,9 @@ enum class Precisions { both, float_only, double_only };
 enum class Isa { best, sse4_2, avx2, avx512 };
 
 /// "sse4.2", "avx2", "avx512" or "best".
-[[nodiscard]] const char* to_string(Isa isa) noexcept;
+[[nodiscard]] LANECAST_API const char* to_string(Isa isa) noexcept;
 /// The ISAs this CPU can run, narrowest first (always contains sse4_2 on x86-64).
-[[nodiscard]] std::vector<Isa> supported_isas();
+[[nodiscard]] LANECAST_API std::vector<Isa> supported_isas();
 
 /// The acceleration structure over the spheres (docs/design.md §12). `automatic` builds a BVH
 /// when the scene has more spheres than the measured crossover; `none` and `bvh` force it.
@@ -55,7 +56,7 @@ class Scene;
 
 /// Collects objects in insertion order; `build` validates and freezes them.
 /// The n-th object added (spheres and planes counted together) has id n.
-class SceneBuilder {
+class LANECAST_API SceneBuilder {
 public:
     SceneBuilder& add(const SphereDesc& s);
     SceneBuilder& add(const PlaneDesc& p);
@@ -72,7 +73,9 @@ public:
 
     /// Validates every object. Errors name the object index, its kind and the field,
     /// e.g. "object 2 (plane): normal: must be non-zero and finite". A scene whose values
-    /// overflow float when squared is refused when float queries are asked for.
+    /// overflow float when squared is refused when float queries are asked for. Failures carry an
+    /// ErrorCode (invalid_object, beyond_float_range, too_many_objects, invalid_argument,
+    /// unsupported_isa, out_of_memory); build never throws.
     [[nodiscard]] Expected<Scene> build(Precisions p = Precisions::both) const;
 
 private:
@@ -91,7 +94,7 @@ private:
 };
 
 /// Immutable, cheap to copy (shared), safe to query from many threads at once.
-class Scene {
+class LANECAST_API Scene {
 public:
     [[nodiscard]] std::size_t size() const noexcept;
     [[nodiscard]] std::size_t sphere_count() const noexcept;
