@@ -1,4 +1,4 @@
-# lanecast_numerics (lanecast::numerics): the stiff-case families of DESIGN.md §8, the
+# lanecast_numerics (lanecast::numerics): the stiff-case families of docs/design.md §8, the
 # __float128 reference adapter and the error metrics. Shared by the error report
 # (bench/report) and the stiff-case tests (tests/stiff); the top-level CMakeLists adds it
 # when either is built.

@@ -1,4 +1,4 @@
-// scalar_ref_selftest, ray-level cases: DESIGN.md §5 semantics with exact expectations,
+// scalar_ref_selftest, ray-level cases: docs/design.md §5 semantics with exact expectations,
 // for float, double, long double and __float128, both sphere formulations.
 #include "selftest_check.hpp"
 

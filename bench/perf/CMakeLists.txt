@@ -1,4 +1,4 @@
-# lanecast_bench: Google Benchmark program, kernel vs scalar_ref vs Embree 3 (DESIGN.md §9).
+# lanecast_bench: Google Benchmark program, kernel vs scalar_ref vs Embree 3 (docs/design.md §9).
 # bench_plot: Markdown table and SVG sweep plot from its JSON output.
 if(NOT TARGET lanecast::scenefile)
   message(STATUS "lanecast_bench: lanecast::scenefile (examples/) is not built; skipping bench/perf")

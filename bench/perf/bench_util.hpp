@@ -8,9 +8,9 @@
 
 namespace lanecast::bench {
 
-/// Per-core brute-force bounds of DESIGN.md §9 (ray–object tests per second, Zen 5, one core).
+/// Per-core brute-force bounds of docs/design.md §9 (ray–object tests per second, Zen 5, one core).
 inline constexpr double kBoundGeneralFloat = 8e9;
-/// DESIGN.md §9 gives no general-double bound; half the float one (8 double lanes per zmm
+/// docs/design.md §9 gives no general-double bound; half the float one (8 double lanes per zmm
 /// instead of 16 float lanes, same instruction costs).
 inline constexpr double kBoundGeneralDouble = 4e9;
 inline constexpr double kBoundOrthoFloat = 12e9;

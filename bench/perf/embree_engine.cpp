@@ -29,7 +29,7 @@ void plane_bounds(const RTCBoundsFunctionArguments* a) {
     *a->bounds_o = RTCBounds{-kHuge, -kHuge, -kHuge, 0, kHuge, kHuge, kHuge, 0};
 }
 
-/// t = ((a − o)·n) / (d·n) (DESIGN.md §5), accepted if tnear < t < tfar (strict, like the kernel).
+/// t = ((a − o)·n) / (d·n) (docs/design.md §5), accepted if tnear < t < tfar (strict, like the kernel).
 void plane_intersect(const RTCIntersectFunctionNArguments* a) {
     const PlaneF& p = static_cast<const PlaneF*>(a->geometryUserPtr)[a->primID];
     RTCRayN* ray = RTCRayHitN_RayN(a->rayhit, a->N);

@@ -1,6 +1,6 @@
 #pragma once
 /// \file embree_engine.hpp
-/// The peer engine: Embree 3 with rtcIntersect8 (DESIGN.md §9). Spheres are one
+/// The peer engine: Embree 3 with rtcIntersect8 (docs/design.md §9). Spheres are one
 /// RTC_GEOMETRY_TYPE_SPHERE_POINT geometry, planes one user geometry. This header does not
 /// include Embree: without it (embree_absent.cpp) embree_available() is false.
 #include <lanecast/lanecast.hpp>

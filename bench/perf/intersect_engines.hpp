@@ -2,7 +2,7 @@
 /// \file intersect_engines.hpp
 /// One packet-API benchmark per engine over a workload's 4096 rays of one kind. Counters:
 /// rays/s, tests/s (rays × objects per second) and, for the brute-force engines (kernel,
-/// scalar_ref), limit_fraction (tests/s ÷ the per-core bound of DESIGN.md §9 for that ray kind
+/// scalar_ref), limit_fraction (tests/s ÷ the per-core bound of docs/design.md §9 for that ray kind
 /// and precision). The bound assumes every test runs the full solve; a kernel that skips the
 /// sqrt/div when no lane can hit can exceed 1 on sparse scenes such as these random ones.
 #include "intersect_workloads.hpp"

@@ -1,4 +1,4 @@
-// lanecast_bench: the kernel against the scalar reference and Embree 3 (DESIGN.md §9).
+// lanecast_bench: the kernel against the scalar reference and Embree 3 (docs/design.md §9).
 // Every engine is registered with the same workloads, so each speed-up is a ratio within one run;
 // every engine's answers are checked against the reference once, before it is timed, and any
 // failed check makes the program exit with status 1 (after the remaining benchmarks ran).

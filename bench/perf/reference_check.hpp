@@ -1,7 +1,6 @@
 #pragma once
 /// \file reference_check.hpp
-/// Is an engine's hit an acceptable answer, given the double scalar reference's? (docs/design.md
-/// §7) The bounds are the equivalence suites' own (tests/bounds/accuracy_bounds.hpp): ids must
+/// Is an engine's hit an acceptable answer, given the double scalar reference's? (docs/design.md §7) The bounds are the equivalence suites' own (tests/bounds/accuracy_bounds.hpp): ids must
 /// agree except inside the ambiguity bands of width lanecast::bounds::kBand; where ids agree,
 /// t must agree within the suite's bound for the engine's precision, formulation and rays.
 #include <lanecast/lanecast.hpp>

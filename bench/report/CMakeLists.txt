@@ -1,4 +1,4 @@
-# lanecast_error_report: error against run time for every variant (DESIGN.md §8).
+# lanecast_error_report: error against run time for every variant (docs/design.md §8).
 # The families, quad reference and metrics are lanecast::numerics (top-level numerics/),
 # shared with tests/stiff.
 

@@ -1,6 +1,6 @@
 // lanecast_error_report: for every kernel variant (precision × formulation, general packets
 // and coherent orthographic packets) the ns per ray–object test and the error metrics on
-// every stiff-case family against the __float128 reference (DESIGN.md §8). Prints a Markdown
+// every stiff-case family against the __float128 reference (docs/design.md §8). Prints a Markdown
 // table; with --out DIR also writes DIR/error_vs_time.csv and DIR/error_vs_time.svg.
 #include "report_rows.hpp"
 #include "variants.hpp"
@@ -25,7 +25,7 @@ int fail(const std::string& message, int status) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Error against run time for every lanecast kernel variant (DESIGN.md §8)."};
+    CLI::App app{"Error against run time for every lanecast kernel variant (docs/design.md §8)."};
     std::string out_dir, isa_name = "best";
     int repetitions = 7;
     app.set_version_flag("--version", lanecast::version_text(), "Print the version and this CPU's ISAs, then exit");

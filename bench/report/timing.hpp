@@ -1,5 +1,5 @@
 #pragma once
-// Run time per ray–object test, measured with std::chrono::steady_clock (DESIGN.md §8; the
+// Run time per ray–object test, measured with std::chrono::steady_clock (docs/design.md §8; the
 // Google Benchmark programs in bench/perf are the place for throughput studies).
 #include "report_rows.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file commands.hpp
-/// The subcommands of the `lanecast` tool (DESIGN.md §11). Each `add_*` registers a
+/// The subcommands of the `lanecast` tool (docs/design.md §11). Each `add_*` registers a
 /// subcommand whose options fill the returned object; `run()` executes it after parsing and
 /// returns the exit status (0, or kExitError after printing one line on stderr).
 #include "common_options.hpp"

@@ -1,5 +1,5 @@
 /// \file main.cpp
-/// `lanecast render | cast | scenes` (DESIGN.md §11). Exit status 0 on success, 2 on any
+/// `lanecast render | cast | scenes` (docs/design.md §11). Exit status 0 on success, 2 on any
 /// error (including command-line errors), with one line "lanecast: ..." on stderr.
 #include "commands.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Per-view binning of spheres into screen tiles for orthographic renders (DESIGN.md §10).
+// Per-view binning of spheres into screen tiles for orthographic renders (docs/design.md §10).
 // A sphere can only be hit by rays whose origins fall inside its projected disk, so each
 // sphere is listed in the tiles its disk's bounding box touches (plus a margin that covers
 // rounding). Spheres are first ordered front to back by a radix sort of their lower bounds,

@@ -1,5 +1,5 @@
 #pragma once
-// Vectorized ray–plane solve in point–normal form, t = (a − o)·n / (d·n) (DESIGN.md §5):
+// Vectorized ray–plane solve in point–normal form, t = (a − o)·n / (d·n) (docs/design.md §5):
 // accurate for grazing rays, unlike −(n·o + w)/(n·d). Parallel rays give ±inf or NaN,
 // which `accepted` rejects, as it rejects a ray lying in the plane (0/0).
 #include "intersect_sphere.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Vectorized ray–sphere solves, one sphere against W rays. Both formulations of DESIGN.md §6.
+// Vectorized ray–sphere solves, one sphere against W rays. Both formulations of docs/design.md §6.
 // `inv_a` = 1/(d·d) is hoisted per packet: it replaces the divides by a (b′/a and q/a).
 #include "simd_common.hpp"
 

@@ -56,7 +56,7 @@ TileRect sphere_rect(double fx, double fy, double fz, double len, double r, doub
     return {c0 / kPinTileCols, c1 / kPinTileCols, r0 / kPinTileRows, r1 / kPinTileRows, r0, r1};
 }
 
-// No computed root of the sphere lies below this (DESIGN.md §6's stable solve on unit-length
+// No computed root of the sphere lies below this (docs/design.md §6's stable solve on unit-length
 // directions, |D| ≤ 1 + 2u): the near root is c/q ≥ (|f|² − r² − 4u(|f|² + r²)) / (|d|(|f| + r)(1 + ku))
 // ≥ ((|f| − r) − 4u(|f| + r)) / (1 + ku), and a far root is never below the near one. The
 // margins 16u below are four times those terms. Rounded down to float for the sort.

@@ -25,7 +25,7 @@ SceneBuilder& SceneBuilder::reserve(std::size_t n) { objects_.reserve(n); return
 namespace {
 
 // Largest magnitude whose square is finite in float: a float query squares coordinate
-// differences and radii, so larger values would overflow silently (DESIGN.md §3).
+// differences and radii, so larger values would overflow silently (docs/design.md §3).
 constexpr double kFloatSquareLimit = 1.8446742e19;  // ≈ sqrt(FLT_MAX)
 // Object ids travel through float lanes as offset 32-bit patterns (object_id.hpp), double
 // lanes as exact integers; both end at the largest int32.

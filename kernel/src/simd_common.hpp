@@ -46,7 +46,7 @@ struct Simd {
 
     /// The nearer root if accepted; the farther only if the nearer lies at or behind epsilon
     /// (an overflowed or NaN nearer root is not "behind": that lane misses rather than
-    /// returning the exit root, DESIGN.md §6). `ok` is narrowed to the lanes that hit.
+    /// returning the exit root, docs/design.md §6). `ok` is narrowed to the lanes that hit.
     static B choose_root(B near, B far, B eps, M& ok) noexcept {
         const M near_ok = accepted(near, eps);
         const M far_ok = (near <= eps) & accepted(far, eps);

@@ -1,6 +1,6 @@
 // Huge spheres near the camera: R = 1e6 with the camera 1 above the surface. f = o − c is
 // ~R long while the root is ~1, so any formula that starts from the rounded f has a near-root
-// error of ~u·R/h (DESIGN.md §6): float cannot do better, double can.
+// error of ~u·R/h (docs/design.md §6): float cannot do better, double can.
 #include "generators.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Overflow: origins 5e18..1e24 from a sphere of radius 1e16..1e18, so that |f|² = |o − c|²
 // overflows float beyond |f| ≈ 1.8e19 (the scene itself stays valid for float). A float
-// query must then miss or return the entry root, never the exit root (DESIGN.md §6).
+// query must then miss or return the entry root, never the exit root (docs/design.md §6).
 #include "generators.hpp"
 
 namespace numerics::gen {

@@ -1,4 +1,4 @@
-// judge(): one kernel answer against the quad reference (the metrics of DESIGN.md §8).
+// judge(): one kernel answer against the quad reference (the metrics of docs/design.md §8).
 #include <numerics/verdict.hpp>
 
 #include "quad_math.hpp"

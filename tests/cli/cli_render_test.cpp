@@ -92,7 +92,7 @@ TEST_F(CliTest, HitsHaveOneLinePerPixelWithOverrides) {
     EXPECT_EQ(png_header_size(read_file(dir.file("fig3-20-two-spheres-plane.png"))), (Size{31, 17}));
 }
 
-/// DESIGN.md §10: binning must not change any answer.
+/// docs/design.md §10: binning must not change any answer.
 TEST_F(CliTest, BinningGivesIdenticalHits) {
     for (const char* precision : {"float", "double"}) {
         SCOPED_TRACE(precision);

@@ -1,5 +1,5 @@
 #pragma once
-// What every fuzzed input must get (DESIGN.md §11): a rejection is one line that names its
+// What every fuzzed input must get (docs/design.md §11): a rejection is one line that names its
 // origin; an accepted input gets the right answers — each hit is checked against the double
 // scalar reference with the benchmarks' reference check (the suites' bounds and bands,
 // bench/perf/reference_check.hpp) wherever the reference itself is trustworthy.

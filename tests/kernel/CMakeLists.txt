@@ -1,4 +1,4 @@
-# The kernel suites (DESIGN.md §5, §7, §10): equivalence with the scalar reference, the named
+# The kernel suites (docs/design.md §5, §7, §10): equivalence with the scalar reference, the named
 # intersection semantics, scene/view validation, and rendering. Helpers live in support/.
 add_library(lanecast_kernel_test_support STATIC
   support/test_config.cpp

@@ -1,5 +1,5 @@
 // The float kernel against the double reference computed from the same float inputs
-// (DESIGN.md §7): identical ids outside the ambiguity bands, t within a relative bound.
+// (docs/design.md §7): identical ids outside the ambiguity bands, t within a relative bound.
 #include "packets.hpp"
 #include "sweep.hpp"
 #include "tally.hpp"
@@ -22,7 +22,7 @@ constexpr int kPacketsPerScene = 300;
 // ~u·r² of float rounding, a relative error up to ~u/1e-4 ≈ 6e-4 (u = 2^-24).
 // Measured (default seed, 36,000 rays per entry point): max 5.9e-4, p99.9 ≤ 2.4e-5 [seeds
 // 1..30: max 7.9e-4, p99.9 ≤ 4.2e-5]. Spheres only, the scale-normalized error |Δt|·|d|/(u·S),
-// S = |o| + |c| + r (DESIGN.md §8): stable max 9.4 [60], textbook max 151 [231] — the textbook
+// S = |o| + |c| + r (docs/design.md §8): stable max 9.4 [60], textbook max 151 [231] — the textbook
 // formula's b² − 4ac loses more.
 constexpr Bounds kRelative{lanecast::bounds::kFloatVsDoubleRelative.max, lanecast::bounds::kFloatVsDoubleRelative.p999};
 using lanecast::bounds::kMaxNormalizedStable;

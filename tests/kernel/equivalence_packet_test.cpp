@@ -1,5 +1,5 @@
 // RayPacket::intersect against the scalar reference in the same precision and formulation
-// (DESIGN.md §7), over the randomized sweep of object counts, mixes and lane masks.
+// (docs/design.md §7), over the randomized sweep of object counts, mixes and lane masks.
 #include "equivalence_bounds.hpp"
 #include "packets.hpp"
 #include "sweep.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 /// \file named_cases.hpp
-/// The named intersection cases of DESIGN.md §5, constructed so that every intermediate value
+/// The named intersection cases of docs/design.md §5, constructed so that every intermediate value
 /// is exact in float and double: the expected id and t are exact, for both formulations and
 /// for the orthographic fast path alike.
 #include "random_scene.hpp"

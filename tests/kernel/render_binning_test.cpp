@@ -1,6 +1,6 @@
 // The renderer's binned path (spheres binned into screen tiles, front to back, early exit)
 // equals the unbinned one bit for bit, and both equal CoherentPacket::intersect of the same
-// pixel rays (DESIGN.md §10), for float and double, every ISA and both formulations.
+// pixel rays (docs/design.md §10), for float and double, every ISA and both formulations.
 #include "packets.hpp"
 #include "render_support.hpp"
 

@@ -1,6 +1,6 @@
 // Rendering is thread-agnostic (1 and 2 threads give identical frames), and the depth, normal
 // and id tracers produce finite colours in [0, 1]; the id tracer gives distinct colours to
-// distinct ids (DESIGN.md §10).
+// distinct ids (docs/design.md §10).
 #include "render_support.hpp"
 
 #include <scenefile/builtin_scenes.hpp>

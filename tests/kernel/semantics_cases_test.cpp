@@ -1,4 +1,4 @@
-// The named cases of DESIGN.md §5 with exact expected id and t, both precisions, both
+// The named cases of docs/design.md §5 with exact expected id and t, both precisions, both
 // formulations, every ISA, each case in every lane position (the other lanes hold random valid
 // rays, whose answers must not change), through all three entry points. Directions are also
 // scaled by 2 and 1/2 (unnormalized d: t scales exactly by 1/2 and 2).

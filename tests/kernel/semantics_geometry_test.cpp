@@ -1,4 +1,4 @@
-// HitGeometry (DESIGN.md §4): hit point and unit outward normal of each lane's winner only,
+// HitGeometry (docs/design.md §4): hit point and unit outward normal of each lane's winner only,
 // NaN on misses; exact for the named cases, consistent for random rays.
 #include "named_cases.hpp"
 #include "packets.hpp"

@@ -1,5 +1,5 @@
 // NaN or ±inf in any ray component, or a zero direction: that lane misses and the other
-// lanes are unaffected (DESIGN.md §5), in every lane of every entry point.
+// lanes are unaffected (docs/design.md §5), in every lane of every entry point.
 #include "packets.hpp"
 #include "random_scene.hpp"
 #include "ulp.hpp"

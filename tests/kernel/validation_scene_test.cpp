@@ -1,5 +1,5 @@
 // SceneBuilder::build refuses every invalid description with a one-line message naming the
-// object index, its kind and the field (DESIGN.md §3).
+// object index, its kind and the field (docs/design.md §3).
 #include "random_scene.hpp"
 
 #include <limits>

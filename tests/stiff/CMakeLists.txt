@@ -1,4 +1,4 @@
-# Stiff-case suite (DESIGN.md §8). The case families, quad reference and metrics are
+# Stiff-case suite (docs/design.md §8). The case families, quad reference and metrics are
 # lanecast::numerics (top-level numerics/, added by the top-level CMakeLists).
 
 lanecast_add_test(stiff_test

@@ -1,7 +1,7 @@
 // Every family × precision × formulation, on every path that computes t and every ISA:
 // no hard failure, no misclassification outside the ambiguity bands (stable; textbook within
 // its measured counts), error quantiles within the measured bounds, identical answers on
-// every ISA, and the binned render identical to the unbinned one (DESIGN.md §10).
+// every ISA, and the binned render identical to the unbinned one (docs/design.md §10).
 #include "stiff_bounds.hpp"
 #include "stiff_cache.hpp"
 

@@ -1,4 +1,4 @@
-// Far small spheres (DESIGN.md §6, §8): the textbook discriminant b² − 4ac loses the hit/miss
+// Far small spheres (docs/design.md §6, §8): the textbook discriminant b² − 4ac loses the hit/miss
 // decision once (D/r)² nears 1/u; the stable perpendicular form keeps it. Prints the textbook
 // failure rate per decade of D/r (the README's numbers) and asserts stable has none.
 #include "stiff_cache.hpp"

@@ -1,4 +1,4 @@
-// Huge sphere near the camera (DESIGN.md §6): R = 1e6, camera 1 above the surface. f = o − c
+// Huge sphere near the camera (docs/design.md §6): R = 1e6, camera 1 above the surface. f = o − c
 // is ~R long and already rounded, so every formula's near root has a relative error of
 // ~u·R/h in float — the documented limit, which double meets at double precision.
 #include "stiff_cache.hpp"
@@ -51,7 +51,7 @@ void check(lanecast::Quadratic q) {
                 stiff::to_string(q), worst, worst / limit, limit);
     EXPECT_LE(worst, kLimitFactor * limit);
     // The limit is real: float cannot beat it with inputs rounded to float (if this fails,
-    // the kernel found a way, and DESIGN.md §6 should say so).
+    // the kernel found a way, and docs/design.md §6 should say so).
     EXPECT_GE(worst, 0.1 * limit);
 }
 

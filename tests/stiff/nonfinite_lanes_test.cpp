@@ -1,4 +1,4 @@
-// NaN, ±inf and zero-direction lanes mixed into packets of valid rays (DESIGN.md §5): those
+// NaN, ±inf and zero-direction lanes mixed into packets of valid rays (docs/design.md §5): those
 // lanes miss, and every other lane's answer is bitwise the one it gets without them — with
 // the bad lanes masked off, or replaced by a copy of a valid ray; the same for coherent
 // packets (bad origins per lane) and for streams.

@@ -1,4 +1,4 @@
-// Overflow of |f|² = |o − c|² in float (|f| > ~1.8e19, DESIGN.md §6): the answer must be a
+// Overflow of |f|² = |o − c|² in float (|f| > ~1.8e19, docs/design.md §6): the answer must be a
 // miss or the entry root, never the exit root — on every path, ISA and formulation.
 #include "case_runner.hpp"
 #include "stiff_cache.hpp"

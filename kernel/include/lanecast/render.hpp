@@ -1,6 +1,6 @@
 #pragma once
 /// \file render.hpp
-/// The chapter's orthographic view plane, tracers, and display pipeline (DESIGN.md §10).
+/// The chapter's orthographic view plane, tracers, and display pipeline (docs/design.md §10).
 #include <lanecast/scene.hpp>
 
 #include <cstdint>

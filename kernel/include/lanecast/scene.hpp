@@ -15,7 +15,7 @@
 
 namespace lanecast {
 
-/// How the sphere quadratic is solved (DESIGN.md §6).
+/// How the sphere quadratic is solved (docs/design.md §6).
 enum class Quadratic {
     stable,    ///< Ray Tracing Gems ch. 7, eqs. 7–10 (default)
     textbook,  ///< the chapter's Listing 3.6

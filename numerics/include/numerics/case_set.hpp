@@ -1,6 +1,6 @@
 #pragma once
 /// \file case_set.hpp
-/// Stiff cases (DESIGN.md §8): a scene description and the rays cast into it, grouped in
+/// Stiff cases (docs/design.md §8): a scene description and the rays cast into it, grouped in
 /// families. Descriptions are in double, as a host gives them; each precision rounds them.
 #include <lanecast/lanecast.hpp>
 
@@ -38,7 +38,7 @@ struct Case {
     double epsilon = 1e-6;
 };
 
-/// One family of DESIGN.md §8 drawn in one mode.
+/// One family of docs/design.md §8 drawn in one mode.
 struct Family {
     std::string name;
     Mode mode = Mode::general;

@@ -10,7 +10,7 @@
 
 namespace numerics {
 
-/// The metrics of many rays (DESIGN.md §8).
+/// The metrics of many rays (docs/design.md §8).
 struct ErrorStats {
     std::size_t rays = 0, compared = 0, ambiguous = 0, misclassified = 0;
     std::size_t hard[kHardKinds] = {};   ///< per Hard bit

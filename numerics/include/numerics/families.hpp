@@ -1,6 +1,6 @@
 #pragma once
 /// \file families.hpp
-/// The case families of DESIGN.md §8, each a seeded generator that can be drawn in the
+/// The case families of docs/design.md §8, each a seeded generator that can be drawn in the
 /// modes its geometry allows (e.g. NaN inputs cannot be pixel rays of a view plane).
 #include <numerics/case_set.hpp>
 
@@ -10,7 +10,7 @@
 
 namespace numerics {
 
-/// The huge-near family's sphere radius and camera height above its surface (DESIGN.md §6).
+/// The huge-near family's sphere radius and camera height above its surface (docs/design.md §6).
 inline constexpr double kHugeRadius = 1e6;
 inline constexpr double kHugeHeight = 1;
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file quad_reference.hpp
-/// The error reference of DESIGN.md §8: scalar_ref's World<__float128> with the stable
+/// The error reference of docs/design.md §8: scalar_ref's World<__float128> with the stable
 /// formulation, fed exactly the inputs the kernel sees in precision T — every centre,
 /// radius, plane point and normal as the scene stores it (the double description rounded
 /// to T; plane normals normalized in double by the scene, then rounded to T), every ray

@@ -1,6 +1,6 @@
 #pragma once
 /// \file verdict.hpp
-/// The per-ray metrics of DESIGN.md §8, kernel hit against the quad reference, with u the
+/// The per-ray metrics of docs/design.md §8, kernel hit against the quad reference, with u the
 /// unit roundoff of T (2^-24 float, 2^-53 double) and every quantity computed in quad:
 /// - scale-normalized error |t − t*|·|d| / (u·S), S = |o| + |c| + r (planes: |o| + |a| + |t*·d|,
 ///   the last term added so that a correctly rounded t far along a grazing ray scores ≤ 1);
@@ -17,11 +17,11 @@
 /// Ambiguity bands. reach = 8u·L·kappa is how far rounding in T can move a root along the
 /// ray (root_geometry.hpp: L = |f| + r for a sphere, |a − o| + |t·d| for a plane).
 /// - sphere tangency: |l* − r| ≤ 8u(|f| + r), l* the distance of the centre from the ray's
-///   line (DESIGN.md §8); a plane nearly parallel to the ray: |d·n| ≤ 8u|d|;
+///   line (docs/design.md §8); a plane nearly parallel to the ray: |d·n| ≤ 8u|d|;
 /// - a root within reach of epsilon (an origin within rounding of a surface): the kernel may
 ///   accept it if its t is that root within reach, or reject it;
 /// - two objects whose roots are within the sum of their reaches: either may win;
-/// - a root T cannot hold (|f|² or t* beyond T's range, DESIGN.md §6): the kernel may miss it.
+/// - a root T cannot hold (|f|² or t* beyond T's range, docs/design.md §6): the kernel may miss it.
 /// Error statistics skip hits inside the tangency or parallel band, where t itself is
 /// ill-conditioned, and hits on a different root than the reference's.
 #include <numerics/quad_reference.hpp>

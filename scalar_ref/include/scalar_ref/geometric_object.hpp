@@ -14,7 +14,7 @@ class GeometricObject {
 public:
     virtual ~GeometricObject() = default;
 
-    /// If the ray hits the object at an accepted root (DESIGN.md §5: sr.w.epsilon < t < +inf),
+    /// If the ray hits the object at an accepted root (docs/design.md §5: sr.w.epsilon < t < +inf),
     /// returns true, writes the root to `tmin` and sr.normal / sr.local_hit_point for it,
     /// and nothing else. Otherwise returns false and writes nothing. `sr.w` must be a
     /// complete World (include <scalar_ref/world.hpp>).
@@ -44,7 +44,7 @@ protected:
     GeometricObject(const GeometricObject&) = default;
     GeometricObject& operator=(const GeometricObject&) = default;
 
-    /// The acceptance test of DESIGN.md §5 / §14, strict on both sides: t_lo < t < t_hi.
+    /// The acceptance test of docs/design.md §5 / §14, strict on both sides: t_lo < t < t_hi.
     /// NaN (in t or a bound) fails the comparisons, so it is never a hit.
     [[nodiscard]] static bool accepted(Real t, Real t_lo, Real t_hi = ref_infinity<Real>()) {
         return t_lo < t && t < t_hi;

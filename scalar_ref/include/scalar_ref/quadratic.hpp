@@ -1,6 +1,6 @@
 #pragma once
 /// \file quadratic.hpp
-/// The two ray–sphere quadratic formulations of DESIGN.md §6, in plain scalar code.
+/// The two ray–sphere quadratic formulations of docs/design.md §6, in plain scalar code.
 /// f = o − c_sphere, d = ray direction, r = radius. Every expression is evaluated in the
 /// order written (no fused multiply-add: -ffp-contract=off), dot products as in vector3d.hpp.
 #include <scalar_ref/ref_math.hpp>
@@ -42,7 +42,7 @@ template <class Real>
     return {true, (-b - e) / denom, (-b + e) / denom};
 }
 
-/// sign(x) = 1 if x > 0 else −1 (so sign(±0) = −1), as DESIGN.md §6 defines it.
+/// sign(x) = 1 if x > 0 else −1 (so sign(±0) = −1), as docs/design.md §6 defines it.
 template <class Real>
 [[nodiscard]] Real rtg_sign(Real x) { return x > Real(0) ? Real(1) : Real(-1); }
 
@@ -53,7 +53,7 @@ template <class Real>
 /// Guards, each a documented departure from the bare formulas:
 /// - !(Δ ≥ 0) is a miss (Δ < 0 per the paper; NaN Δ also misses).
 /// - c = +inf (|f|² overflowed) is a miss: c/q would be ±inf and only the exit root q/a
-///   would survive; DESIGN.md §6 allows a miss or the entry root, never the exit root.
+///   would survive; docs/design.md §6 allows a miss or the entry root, never the exit root.
 /// - q = 0. If b′ > 0 then q ≥ b′ > 0. If b′ ≤ 0 then q = b′ − √(aΔ) ≤ b′, and subtracting
 ///   a non-negative number from a negative one stays negative, so q = 0 exactly when
 ///   b′ = ±0 and aΔ = 0. Then c/q is 0/0 (or ±inf if aΔ underflowed). With b′ = 0 the exact

@@ -1,6 +1,6 @@
 #pragma once
 /// \file scalar_ref.hpp
-/// Everything of the scalar reference (the chapter's classes, DESIGN.md §7), in one include.
+/// Everything of the scalar reference (the chapter's classes, docs/design.md §7), in one include.
 #include <scalar_ref/camera.hpp>
 #include <scalar_ref/geometric_object.hpp>
 #include <scalar_ref/multiple_objects.hpp>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file sphere.hpp
-/// The chapter's Sphere (Listing 3.6) with a choice of quadratic formulation (DESIGN.md §6).
+/// The chapter's Sphere (Listing 3.6) with a choice of quadratic formulation (docs/design.md §6).
 #include <scalar_ref/geometric_object.hpp>
 #include <scalar_ref/quadratic.hpp>
 
@@ -18,7 +18,7 @@ public:
     /// Sphere at `c` with radius `r`, formulation `q`.
     Sphere(const Point3D<Real>& c, Real r, Quadratic q = Quadratic::stable) : center(c), radius(r), quadratic(q) {}
 
-    /// Tries the smaller root, then the larger (DESIGN.md §5: the smaller if accepted, else
+    /// Tries the smaller root, then the larger (docs/design.md §5: the smaller if accepted, else
     /// the larger); for the accepted one writes tmin = t, sr.normal = (f + t d)/r and
     /// sr.local_hit_point = o + t d, per candidate as in the book.
     /// With the interval t_lo < t < t_hi (docs/design.md §14) in place of epsilon < t < +inf.

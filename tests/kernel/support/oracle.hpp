@@ -2,7 +2,7 @@
 /// \file oracle.hpp
 /// The scalar reference built from a built lanecast::Scene (its accessors, inputs rounded to
 /// the kernel's precision T exactly as the kernel stores them), and the ambiguity band of
-/// DESIGN.md §7 inside which two correct implementations may disagree on the id.
+/// docs/design.md §7 inside which two correct implementations may disagree on the id.
 #include <lanecast/lanecast.hpp>
 #include <scalar_ref/scalar_ref.hpp>
 
@@ -47,7 +47,7 @@ template <class Real, class T>
     return {sr.t, sr.object_id};
 }
 
-/// Relative width of every ambiguity band (DESIGN.md §7).
+/// Relative width of every ambiguity band (docs/design.md §7).
 inline constexpr double kBand = lanecast::bounds::kBand;
 
 /// The reference for a scene whose kernel runs in T: the same-precision world, a double world

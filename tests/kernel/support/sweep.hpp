@@ -1,6 +1,6 @@
 #pragma once
 /// \file sweep.hpp
-/// The randomized sweep of DESIGN.md §7: object counts 0/1/7/8/9/17, spheres and planes
+/// The randomized sweep of docs/design.md §7: object counts 0/1/7/8/9/17, spheres and planes
 /// mixed in random insertion order, and active-lane masks of 0/1/7/8 lanes.
 #include "random_scene.hpp"
 #include "test_config.hpp"

@@ -40,7 +40,7 @@ void expect_within(const Tally& tally, const Bounds& b, const std::string& label
 
 namespace {
 
-// S = |o| + |c| + r for a sphere (DESIGN.md §8); 0 for a plane, whose t·|d| is unbounded
+// S = |o| + |c| + r for a sphere (docs/design.md §8); 0 for a plane, whose t·|d| is unbounded
 // (grazing rays), so that no scale makes its error comparable.
 double error_scale(const scalar_ref::World<double>& w, int id, const lanecast::Ray<float>& r) {
     const scalar_ref::Vector3D<double> o(r.ox, r.oy, r.oz);

@@ -30,7 +30,7 @@ struct Tally {
     double max_error = 0;   ///< largest t error outside the band (per the metric)
     std::string worst;      ///< the lane with that error
     std::vector<double> errors;  ///< t error of every compared hit (for quantiles)
-    double max_normalized = 0;   ///< float vs double, spheres only: largest |Δt|·|d| / (u·S), DESIGN.md §8
+    double max_normalized = 0;   ///< float vs double, spheres only: largest |Δt|·|d| / (u·S), docs/design.md §8
 
     [[nodiscard]] double excluded_fraction() const { return rays > 0 ? double(excluded) / double(rays) : 0; }
     /// The q-quantile (0..1) of the t errors (0 if none).

@@ -1,6 +1,6 @@
 #pragma once
 /// \file scene_file.hpp
-/// The JSON scene format of DESIGN.md §11, parsed into a view plane and a SceneBuilder.
+/// The JSON scene format of docs/design.md §11, parsed into a view plane and a SceneBuilder.
 #include <lanecast/render.hpp>
 #include <lanecast/scene.hpp>
 #include <lanecast/status.hpp>
