@@ -1,4 +1,4 @@
-// Volume where the claims are made (DESIGN.md §10): on the random scenes of 10^4 and 10^5 spheres
+// Volume where the claims are made (docs/design.md §10): on the random scenes of 10^4 and 10^5 spheres
 // (the built-in random-N generator) the full 400×400 render is bitwise the same binned and
 // unbinned and on every ISA, float and double; general RayPacket rays with NaN lanes are
 // bitwise the same on every ISA; and the 10^6-sphere scene is bitwise the same binned,

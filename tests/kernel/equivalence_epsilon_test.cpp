@@ -1,4 +1,4 @@
-// The acceptance epsilon is the scene's, not a constant (DESIGN.md §5): the sweep's scenes built
+// The acceptance epsilon is the scene's, not a constant (docs/design.md §5): the sweep's scenes built
 // with epsilon 0 and 0.5 (a large one that rejects many near roots, so origins inside or just
 // outside a sphere see its far side or the next object) against the scalar reference with the
 // same epsilon, on RayPacket (sweep masks) and the stream, with the general bounds.

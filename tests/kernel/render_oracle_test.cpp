@@ -1,4 +1,4 @@
-// The renderer against an independent oracle (DESIGN.md §7, §10): every pixel of every render
+// The renderer against an independent oracle (docs/design.md §7, §10): every pixel of every render
 // of the sweep, binned and unbinned, against scalar_ref in the same precision and formulation
 // (stable: ids identical outside the ambiguity band, t within the orthographic bound of
 // tests/bounds/accuracy_bounds.hpp; textbook: d·d = 1 makes the kernel's hoisted 1/(2a) exact,

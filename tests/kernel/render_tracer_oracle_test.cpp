@@ -1,5 +1,5 @@
 // Every tracer's whole image (colour, depth, normal, id), both tone maps, gamma 1 and 2.2,
-// float and double, against a reference image computed from scalar_ref (DESIGN.md §10): the
+// float and double, against a reference image computed from scalar_ref (docs/design.md §10): the
 // reference's hit per pixel (id, t, ShadeRec normal, MultipleObjects colour) becomes the
 // tracer's documented colour (render.hpp) and goes through World::display_pixel. Pixels in an
 // ambiguity band are skipped; elsewhere ids are identical, colour and id images identical, and

@@ -2,7 +2,7 @@
 // entry point that writes geometry: RayPacket and CoherentPacket, with the sweep's partial masks,
 // a NaN-origin lane in some packets (a miss with NaN geometry that must not disturb its
 // neighbours) and lanes whose direction is scaled by 2^-k so that d·d is not a normal number
-// (the kernel rescales them, DESIGN.md §8: the hit point and normal do not depend on |d|, and
+// (the kernel rescales them, docs/design.md §8: the hit point and normal do not depend on |d|, and
 // t·2^-k must match the unscaled ray's t within the general bounds).
 #include "equivalence_bounds.hpp"
 #include "packets.hpp"
