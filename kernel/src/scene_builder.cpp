@@ -134,13 +134,13 @@ Expected<Scene> SceneBuilder::build(Precisions p) const try {
             impl->sphere_desc.push_back(o.sphere);
         } else {
             // Scale by the largest component first so that |n|² cannot overflow or underflow.
-            PlaneDesc p = o.plane;
-            const double m = max_abs(p.normal);
-            const Vec3 n{p.normal.x / m, p.normal.y / m, p.normal.z / m};
+            PlaneDesc plane = o.plane;
+            const double m = max_abs(plane.normal);
+            const Vec3 n{plane.normal.x / m, plane.normal.y / m, plane.normal.z / m};
             const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-            p.normal = {n.x / len, n.y / len, n.z / len};
+            plane.normal = {n.x / len, n.y / len, n.z / len};
             impl->slot.push_back(std::uint32_t(impl->plane_desc.size()) | 0x80000000u);
-            impl->plane_desc.push_back(p);
+            impl->plane_desc.push_back(plane);
         }
     }
     impl->spheres = impl->sphere_desc.size(), impl->planes = impl->plane_desc.size();
