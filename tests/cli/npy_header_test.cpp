@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
+#include <string>
 
 namespace {
 
@@ -30,6 +32,9 @@ struct BadDict {
     const char* message;
 };
 
+// Printed as its dict (a test failure shows the input, not the pointer bytes).
+void PrintTo(const BadDict& b, std::ostream* os) { *os << b.dict; }
+
 class NpyHeaderError : public ::testing::TestWithParam<BadDict> {};
 
 TEST_P(NpyHeaderError, ExactMessage) {
@@ -51,7 +56,9 @@ INSTANTIATE_TEST_SUITE_P(Messages, NpyHeaderError, ::testing::Values(
     BadDict{"{'descr': '<f8', 'fortran_order': False, 'shape': (5, 6), 'x': 1}", "unknown key 'x'"},
     BadDict{"{'descr': '<f8', 'fortran_order': maybe, 'shape': (5, 6)}", "fortran_order: expected True or False"},
     BadDict{"{'descr': '<f8', 'fortran_order': False, 'shape': (-5, 6)}", "shape: expected a tuple of integers"},
-    BadDict{"['descr']", "expected a dict"}));
+    BadDict{"['descr']", "expected a dict"}),
+    // Stable names: the case's index (its fields are pointers, which change per build).
+    [](const ::testing::TestParamInfo<BadDict>& info) { return "case" + std::to_string(info.index); });
 
 TEST(NpyHeader, WrittenHeaderIsPaddedTo64AndReadable) {
     for (std::size_t rows : {0ul, 7ul, 123456789ul}) {

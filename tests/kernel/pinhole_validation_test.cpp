@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -21,6 +23,9 @@ struct Refused {
     PinholeCamera camera;
     const char* error;
 };
+
+// Test names print the case's name, not its bytes (a pointer among them would change per build).
+void PrintTo(const Refused& r, std::ostream* os) { *os << r.name; }
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
