@@ -200,19 +200,28 @@ inline RayLanes<T, Arch> stream_lanes(const RayStream<T>& rs, std::size_t base, 
                                B::load_aligned(lo), B::load_aligned(hi));
 }
 
+/// Every ray of a stream through the BVH, one at a time; `put(i, occluded, t, id)` stores ray i's
+/// answer (nearest: t and id; `AnyHit`: occluded).
+template <class T, class Arch, unsigned F, bool AnyHit, class Put>
+inline void bvh_stream(const SceneView<T>& s, const RayStream<T>& rs, Put&& put) noexcept {
+    for (std::size_t i = 0; i < rs.count; ++i) {
+        T o[3], d[3], lo, hi, t;
+        std::int32_t id;
+        stream_ray(rs, i, s.epsilon, o, d, lo, hi);
+        const bool occluded = bvh_query<T, Arch, F, false, AnyHit>(s, o, d, lo, hi, t, id);
+        put(i, occluded, t, id);
+    }
+}
+
 template <class T, class Arch, unsigned F>
 void stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, const HitStream<T>& hs) noexcept {
     using S = Simd<T, Arch>;
     constexpr int W = S::W;
     if (s.bvh != nullptr) {
-        for (std::size_t i = 0; i < rs.count; ++i) {
-            T o[3], d[3], lo, hi, t;
-            std::int32_t id;
-            stream_ray(rs, i, s.epsilon, o, d, lo, hi);
-            bvh_query<T, Arch, F, false, false>(s, o, d, lo, hi, t, id);
+        bvh_stream<T, Arch, F, false>(s, rs, [&](std::size_t i, bool, T t, std::int32_t id) {
             if (hs.t != nullptr) hs.t[i * hs.t_stride] = t;
             if (hs.id != nullptr) hs.id[i * hs.id_stride] = id;
-        }
+        });
         return;
     }
     for (std::size_t base = 0; base < rs.count; base += W) {
@@ -237,12 +246,7 @@ void occluded_stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, std::
     using S = Simd<T, Arch>;
     constexpr int W = S::W;
     if (s.bvh != nullptr) {
-        for (std::size_t i = 0; i < rs.count; ++i) {
-            T o[3], d[3], lo, hi, t;
-            std::int32_t id;
-            stream_ray(rs, i, s.epsilon, o, d, lo, hi);
-            out[i] = bvh_query<T, Arch, F, false, true>(s, o, d, lo, hi, t, id) ? 1 : 0;
-        }
+        bvh_stream<T, Arch, F, true>(s, rs, [&](std::size_t i, bool occluded, T, std::int32_t) { out[i] = occluded ? 1 : 0; });
         return;
     }
     for (std::size_t base = 0; base < rs.count; base += W) {
