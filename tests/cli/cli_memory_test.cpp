@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <thread>
 
@@ -13,6 +14,12 @@
 #include <unistd.h>
 
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;  // shadow memory: absolute sizes mean nothing, growth still does
+#else
+constexpr bool kSanitized = false;
+#endif
 
 /// Ray i hits fig3-18's sphere (t = 15) or misses it, by a pseudo-random bit of i.
 bool hits(std::uint64_t i) { return ((i * 0x9E3779B97F4A7C15ULL) >> 63) != 0; }
@@ -30,6 +37,14 @@ CastRun cast_generated(std::uint64_t count) {
     if (pipe(in) != 0 || pipe(out) != 0) return {};
     const pid_t child = fork();
     if (child == 0) {
+        if (kSanitized) {
+            // ASan keeps freed blocks in a quarantine of up to 256 MB, so the tool's RSS would grow
+            // with the bytes it has ever freed; without the quarantine it measures what is held.
+            const char* base = std::getenv("ASAN_OPTIONS");
+            const std::string opts = std::string(base != nullptr ? base : "") +
+                                     ":quarantine_size_mb=0:thread_local_quarantine_size_kb=0";
+            setenv("ASAN_OPTIONS", opts.c_str(), 1);
+        }
         dup2(in[0], 0), dup2(out[1], 1);
         close(in[0]), close(in[1]), close(out[0]), close(out[1]);
         execl(LANECAST_EXE, LANECAST_EXE, "cast", "--scene", "fig3-18-red-sphere", "--rays", "-", nullptr);
@@ -57,12 +72,6 @@ CastRun cast_generated(std::uint64_t count) {
     r.max_rss_kb = usage.ru_maxrss;
     return r;
 }
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;  // shadow memory: absolute sizes mean nothing, growth still does
-#else
-constexpr bool kSanitized = false;
-#endif
 
 TEST(CliMemory, CastMemoryIsBoundedWhateverTheRayCount) {
     const std::uint64_t large = kSanitized ? 1000000 : 10000000, small = large / 10;
