@@ -78,6 +78,17 @@ BoxRay box_ray(const T o[3], const T d[3], double pad) noexcept {
     return b;
 }
 
+/// The box-space ray of one query ray: origin `o` (caller's units), direction `d` (the lane's,
+/// after rescale_lanes), each box widened by the pad of the bound above.
+template <class T, unsigned F>
+inline BoxRay query_box_ray(const Bvh& bvh, const T o[3], const T d[3]) noexcept {
+    const double uf = 0x1p-24, ut = std::numeric_limits<T>::epsilon() / 2;
+    const double reach = std::fabs(double(o[0])) + std::fabs(double(o[1])) + std::fabs(double(o[2])) + bvh.extent;
+    double pad = (8 * uf + 64 * ut) * reach;
+    if constexpr ((F & kTextbook) != 0) pad += 64 * ut * reach * (reach / bvh.min_radius);
+    return box_ray(o, d, pad);
+}
+
 /// Lane l of `m` as bit l (movemask where the ISA has it).
 template <class A>
 inline unsigned lane_bits(xsimd::batch_bool<float, A> m) noexcept {
@@ -90,6 +101,20 @@ inline unsigned lane_bits(xsimd::batch_bool<float, A> m) noexcept {
     }
 }
 
+/// The verdict on children [k, k + N) from their slab entry `lo` and exit `hi`: the exit is
+/// widened by 1 + 2γ₃ (Ize 2013); a child is kept (its bit set, shifted by k) iff entry <= exit,
+/// entry <= best and exit > tmin. The entries go to `t_near + k`.
+template <class Arch>
+inline unsigned slab_verdict(xsimd::batch<float, BoxArch<Arch>> lo, xsimd::batch<float, BoxArch<Arch>> hi,
+                             float tmin_box, float best_box, float* t_near, int k) noexcept {
+    using F = xsimd::batch<float, BoxArch<Arch>>;
+    constexpr float widen = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
+    const F far = hi * F(widen);
+    const auto keep = (lo <= far) & (lo <= F(best_box)) & (far > F(tmin_box));
+    lo.store_aligned(t_near + k);
+    return lane_bits<BoxArch<Arch>>(keep) << k;
+}
+
 /// Bit c set iff child c of `nd` may hold a hit with tmin < t <= best; `t_near` gets the
 /// entry distances (box units).
 template <class Arch>
@@ -97,7 +122,6 @@ inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, fl
                           float* t_near) noexcept {
     using F = xsimd::batch<float, BoxArch<Arch>>;
     constexpr int N = int(F::size);
-    constexpr float widen = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);  // 1 + 2γ₃
     unsigned bits = 0;
     for (int k = 0; k < kBvhWidth; k += N) {
         F lo = F(-INFINITY), hi = F(INFINITY);
@@ -108,10 +132,7 @@ inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, fl
             lo = xsimd::max(tn, lo);  // a NaN tn is dropped (max returns its second operand)
             hi = xsimd::min(tf, hi);
         }
-        const F far = hi * F(widen);
-        const auto keep = (lo <= far) & (lo <= F(best_box)) & (far > F(tmin_box));
-        lo.store_aligned(t_near + k);
-        bits |= lane_bits<BoxArch<Arch>>(keep) << k;
+        bits |= slab_verdict<Arch>(lo, hi, tmin_box, best_box, t_near, k);
     }
     return bits;
 }
@@ -197,12 +218,8 @@ bool bvh_query(const SceneView<T>& s, const T o[3], const T d[3], T tmin, T tmax
     T best = hi;
     std::int32_t id = -1;
     if ((F & kSpheres) != 0 && !bvh.nodes.empty()) {
-        const double uf = 0x1p-24, ut = std::numeric_limits<T>::epsilon() / 2;
-        const double reach = std::fabs(double(o[0])) + std::fabs(double(o[1])) + std::fabs(double(o[2])) + bvh.extent;
-        double pad = (8 * uf + 64 * ut) * reach;
-        if constexpr ((F & kTextbook) != 0) pad += 64 * ut * reach * (reach / bvh.min_radius);
         const T dr[3] = {lane0<T, Arch>(r.dx), lane0<T, Arch>(r.dy), lane0<T, Arch>(r.dz)};
-        const BoxRay br = box_ray(o, dr, pad);
+        const BoxRay br = query_box_ray<T, F>(bvh, o, dr);
         if (bvh_ray<T, Arch, F, Ortho, AnyHit>(s.spheres, bvh, r, br, lo, best, id)) return true;
     }
     if constexpr ((F & kPlanes) != 0) {

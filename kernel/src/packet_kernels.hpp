@@ -2,7 +2,7 @@
 // Entry kernels behind Scene::intersect: general packets, coherent packets and streams.
 // A packet of 8 is split into 8/W vectors (W = 2..8); a stream is packed W rays at a time,
 // so on AVX-512 float streams fill the whole 16-lane register (two packets per instruction).
-#include "bvh_traverse.hpp"
+#include "bvh_packet.hpp"
 
 #include <limits>
 #include <type_traits>
@@ -120,13 +120,32 @@ inline bool is_ortho(const Packet& p) noexcept {
     else return p.dx == T(0) && p.dy == T(0) && p.dz == T(-1) && (F & kTextbook) == 0;
 }
 
+/// Whether a BVH scene's packet walks the tree together (bvh_packet.hpp) rather than one ray
+/// at a time: coherent packets always, general packets when their rays share an octant.
+template <class T, class Packet>
+inline bool walk_together(const Packet& p, LaneMask mask) noexcept {
+    if constexpr (std::is_same_v<Packet, RayPacket<T>>) return same_octant(p, mask);
+    else return true;
+}
+
+/// A packet's vector of rays over a BVH scene: the spheres by the packet traversal, then the
+/// planes (ties broken by id, as the spheres came out of id order).
+template <class T, class Arch, unsigned F, bool Ortho, bool AnyHit>
+inline void bvh_packet_query(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, AnyHit>& g) noexcept {
+    if constexpr ((F & kSpheres) != 0) {
+        if (!s.bvh->nodes.empty() && bvh_packet<T, Arch, F, kPaired<T, Arch>, Ortho, AnyHit>(s.spheres, *s.bvh, r, g))
+            return;
+    }
+    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, kPaired<T, Arch>, AnyHit>(s.planes, r, g);
+}
+
 /// Nearest hits of a packet (general or coherent) with optional intervals.
 template <class T, class Arch, unsigned F, class Packet>
 void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<T>* iv, HitPacket<T>& h,
                    LaneMask mask) noexcept {
     constexpr int step = kStep<T, Arch>;
     const bool ortho = is_ortho<T, F>(p);
-    if (s.bvh != nullptr) {
+    if (s.bvh != nullptr && !walk_together<T>(p, mask)) {
         for (int l = 0; l < kPacketSize; ++l) {
             h.t[l] = std::numeric_limits<T>::infinity(), h.id[l] = -1;
             if (((mask >> l) & 1u) == 0) continue;
@@ -142,10 +161,16 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
     for (int o = 0; o < kPacketSize; o += step) {
         const auto r = packet_lanes<T, Arch>(p, iv, mask, o, s.epsilon);
         auto g = Gather<T, Arch, false>::start(r.tmax);
-        if (ortho)
+        if (s.bvh != nullptr) {
+            if (ortho)
+                bvh_packet_query<T, Arch, F, true, false>(s, r, g);
+            else
+                bvh_packet_query<T, Arch, F, false, false>(s, r, g);
+        } else if (ortho) {
             traverse<T, Arch, F, kPaired<T, Arch>, true>(s, r, g);
-        else
+        } else {
             traverse<T, Arch, F, kPaired<T, Arch>>(s, r, g);
+        }
         store_hits<T, Arch>(unscaled(r, g.t), g.id, h.t + o, h.id + o, step);
     }
 }
@@ -157,7 +182,7 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
     using S = Simd<T, Arch>;
     constexpr int step = kStep<T, Arch>;
     unsigned out = 0;
-    if (s.bvh != nullptr) {
+    if (s.bvh != nullptr && !walk_together<T>(p, mask)) {
         for (int l = 0; l < kPacketSize; ++l) {
             if (((mask >> l) & 1u) == 0) continue;
             T o[3], d[3], lo, hi, t;
@@ -170,7 +195,12 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
     for (int o = 0; o < kPacketSize; o += step) {
         const auto r = packet_lanes<T, Arch>(p, iv, mask, o, s.epsilon);
         auto g = Gather<T, Arch, true>::start(r.tmax);
-        if (xsimd::any(r.valid)) traverse<T, Arch, F, kPaired<T, Arch>, false, true>(s, r, g);
+        if (xsimd::any(r.valid)) {
+            if (s.bvh != nullptr)
+                bvh_packet_query<T, Arch, F, false, true>(s, r, g);
+            else
+                traverse<T, Arch, F, kPaired<T, Arch>, false, true>(s, r, g);
+        }
         const unsigned bits = S::bits(g.hit);
         for (int l = 0; l < step; ++l) {
             const unsigned lane = kPaired<T, Arch> ? ((bits >> (2 * l)) | (bits >> (2 * l + 1))) & 1u : (bits >> l) & 1u;

@@ -84,6 +84,19 @@ void compare_all(const ScenePair& s, const std::vector<lanecast::Ray<T>>& rays, 
         ASSERT_EQ(s.bvh.occluded(rp, ip, obm, mask), lanecast::Status::ok);
         ASSERT_EQ(oa, obm) << at << " occluded";
         for (int l = 0; l < 8; ++l) ASSERT_EQ(((oa >> l) & 1) != 0, a.t[l] < ip.tmax[l]) << at << " lane " << l;
+        // A pinhole-like packet: the first ray's origin, directions fanned slightly around its
+        // direction, so the rays share an octant and walk the tree as one hull.
+        lanecast::RayPacket<T> fan = rp;
+        for (int l = 0; l < 8; ++l) {
+            fan.ox[l] = rp.ox[0], fan.oy[l] = rp.oy[0], fan.oz[l] = rp.oz[0];
+            fan.dx[l] = rp.dx[0] * T(1 + 0.01 * (l % 4)), fan.dy[l] = rp.dy[0] * T(1 - 0.01 * (l / 4)), fan.dz[l] = rp.dz[0];
+        }
+        ASSERT_EQ(s.brute.intersect(fan, ip, a, mask), lanecast::Status::ok);
+        ASSERT_EQ(s.bvh.intersect(fan, ip, b, mask), lanecast::Status::ok);
+        expect_same(a.t, a.id, b.t, b.id, 8, at + " fan");
+        ASSERT_EQ(s.brute.occluded(fan, ip, oa, mask), lanecast::Status::ok);
+        ASSERT_EQ(s.bvh.occluded(fan, ip, obm, mask), lanecast::Status::ok);
+        ASSERT_EQ(oa, obm) << at << " fan occluded";
         for (const bool ortho : {false, true}) {
             const auto cp = ortho ? pack_coherent(&rays[p], T(0), T(0), T(-1)) : pack_coherent(&rays[p], rays[p].dx, rays[p].dy, rays[p].dz);
             ASSERT_EQ(s.brute.intersect(cp, a, mask), lanecast::Status::ok);
