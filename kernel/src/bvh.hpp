@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace lanecast::detail {
 
@@ -33,15 +34,18 @@ struct Bvh {
     double min_radius = 0;         ///< smallest radius (the textbook pad divides by it)
 };
 
-/// What the builder needs per sphere: the box (already rounded outward) and its centre.
-struct BvhInput {
-    const float *lo_x, *lo_y, *lo_z, *hi_x, *hi_y, *hi_z;
-    std::size_t n;
+/// One sphere as the builder moves it: its box (already rounded outward), the box's centre,
+/// and the sphere's position in the caller's list.
+struct BvhPrim {
+    float lo[3], hi[3];
+    float c[3];
+    std::uint32_t index;
 };
 
-/// Builds the tree by binned SAH (Wald 2007) over the boxes, 8-wide by repeatedly splitting
+/// Builds the tree by binned SAH (Wald 2007) over `prims`, 8-wide by repeatedly splitting
 /// the child with the largest surface area; leaves hold at most `leaf_max` (<= 255) spheres.
-/// `order` receives the leaf order: leaf entry k is sphere order[k]. Single-threaded.
-void build_bvh(const BvhInput& in, int leaf_max, Bvh& out, std::vector<std::uint32_t>& order);
+/// `prims` is partitioned in place: afterwards leaf entry k is sphere prims[k].index.
+/// Single-threaded.
+void build_bvh(std::vector<BvhPrim>& prims, int leaf_max, Bvh& out);
 
 }  // namespace lanecast::detail

@@ -27,6 +27,9 @@ struct Box {
     void grow(const Box& b) noexcept {
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], b.lo[a]), hi[a] = std::max(hi[a], b.hi[a]);
     }
+    void grow(const BvhPrim& p) noexcept {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p.lo[a]), hi[a] = std::max(hi[a], p.hi[a]);
+    }
     void grow(const float* p) noexcept {
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     }
@@ -36,12 +39,7 @@ struct Box {
     }
 };
 
-/// One sphere as the builder moves it: box, centroid, index into the input.
-struct Prim {
-    Box box;
-    float c[3];
-    std::uint32_t index;
-};
+using Prim = BvhPrim;
 
 struct Cluster {
     std::uint32_t begin, end;
@@ -51,29 +49,19 @@ struct Cluster {
 
 class Builder {
 public:
-    Builder(const BvhInput& in, int leaf_max, Bvh& out) : leaf_max_(std::uint32_t(leaf_max)), out_(out), prims_(in.n) {
-        for (std::uint32_t i = 0; i < in.n; ++i) {
-            Prim& p = prims_[i];
-            p.box.lo[0] = in.lo_x[i], p.box.lo[1] = in.lo_y[i], p.box.lo[2] = in.lo_z[i];
-            p.box.hi[0] = in.hi_x[i], p.box.hi[1] = in.hi_y[i], p.box.hi[2] = in.hi_z[i];
-            for (int a = 0; a < 3; ++a) p.c[a] = 0.5f * (p.box.lo[a] + p.box.hi[a]);
-            p.index = i;
-        }
-    }
+    Builder(std::vector<Prim>& prims, int leaf_max, Bvh& out) : leaf_max_(std::uint32_t(leaf_max)), out_(out), prims_(prims) {}
 
-    void run(std::vector<std::uint32_t>& order) {
+    void run() {
         out_.nodes.clear();
         out_.nodes.reserve(prims_.size() / 4 + 1);
         out_.leaves = 0, out_.depth = 0;
         node(bounds(0, std::uint32_t(prims_.size())), 1);
-        order.resize(prims_.size());
-        for (std::size_t k = 0; k < prims_.size(); ++k) order[k] = prims_[k].index;
     }
 
 private:
     Cluster bounds(std::uint32_t begin, std::uint32_t end) const noexcept {
         Cluster c{begin, end, {}, {}};
-        for (std::uint32_t k = begin; k < end; ++k) c.box.grow(prims_[k].box), c.centroids.grow(prims_[k].c);
+        for (std::uint32_t k = begin; k < end; ++k) c.box.grow(prims_[k]), c.centroids.grow(prims_[k].c);
         return c;
     }
 
@@ -91,7 +79,7 @@ private:
             std::uint32_t counts[kBins] = {};
             for (std::uint32_t k = c.begin; k < c.end; ++k) {
                 const int b = bin(prims_[k]);
-                boxes[b].grow(prims_[k].box), cents[b].grow(prims_[k].c), counts[b] += 1;
+                boxes[b].grow(prims_[k]), cents[b].grow(prims_[k].c), counts[b] += 1;
             }
             double right_area[kBins];
             Box acc;
@@ -167,14 +155,13 @@ private:
 
     std::uint32_t leaf_max_;
     Bvh& out_;
-    std::vector<Prim> prims_;
+    std::vector<Prim>& prims_;
 };
 
 }  // namespace
 
-void build_bvh(const BvhInput& in, int leaf_max, Bvh& out, std::vector<std::uint32_t>& order) {
-    Builder b(in, leaf_max, out);
-    b.run(order);
+void build_bvh(std::vector<BvhPrim>& prims, int leaf_max, Bvh& out) {
+    Builder(prims, leaf_max, out).run();
 }
 
 }  // namespace lanecast::detail

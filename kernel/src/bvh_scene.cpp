@@ -2,51 +2,61 @@
 #include "bvh_scene.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 
 namespace lanecast::detail {
 
 namespace {
+// x rounded to float downward (upward): the float nearest x, stepped one ulp when rounding went
+// the wrong way. By the bits, not std::nextafter (a libm call per box side at 10^6 spheres).
+float step_down(float f) noexcept {
+    if (f == 0) return -std::numeric_limits<float>::denorm_min();
+    const std::uint32_t b = std::bit_cast<std::uint32_t>(f);
+    return std::bit_cast<float>(f > 0 ? b - 1 : b + 1);
+}
 float below(double x) noexcept {
-    float f = float(x);
-    if (double(f) > x) f = std::nextafter(f, -INFINITY);
-    return f;
+    const float f = float(x);
+    return double(f) > x && f != -INFINITY ? step_down(f) : f;
 }
 float above(double x) noexcept {
-    float f = float(x);
-    if (double(f) < x) f = std::nextafter(f, INFINITY);
-    return f;
+    const float f = float(x);
+    return double(f) < x && f != INFINITY ? -step_down(-f) : f;
 }
+double least(double a, double b) noexcept { return b < a ? b : a; }
+double most(double a, double b) noexcept { return b > a ? b : a; }
 }  // namespace
 
 std::vector<std::uint32_t> build_scene_bvh(const Scene::Impl& scene,
                                            const std::vector<std::uint32_t>& sphere_ids, int leaf_max, Bvh& out) {
     const std::size_t n = sphere_ids.size();
-    std::vector<float> box(6 * n);
+    std::vector<BvhPrim> prims(n);
     out.extent = 0, out.min_radius = INFINITY;
     for (std::size_t k = 0; k < n; ++k) {
         const SphereDesc& s = scene.sphere(sphere_ids[k]);
         const double c[3] = {s.center.x, s.center.y, s.center.z};
         // The float sphere's values, exactly, in double: float queries test those.
-        const double rf = double(float(s.radius)), r = std::fmax(s.radius, rf);
+        const double rf = double(float(s.radius)), r = most(s.radius, rf);
         double reach = r;
+        BvhPrim& p = prims[k];
         for (int a = 0; a < 3; ++a) {
             const double cf = double(float(c[a]));
-            box[a * n + k] = below(std::fmin(c[a] - s.radius, cf - rf));
-            box[(a + 3) * n + k] = above(std::fmax(c[a] + s.radius, cf + rf));
-            reach += std::fmax(std::fabs(c[a]), std::fabs(cf));
+            p.lo[a] = below(least(c[a] - s.radius, cf - rf));
+            p.hi[a] = above(most(c[a] + s.radius, cf + rf));
+            p.c[a] = 0.5f * (p.lo[a] + p.hi[a]);
+            reach += most(std::fabs(c[a]), std::fabs(cf));
         }
-        out.extent = std::fmax(out.extent, reach);
-        out.min_radius = std::fmin(out.min_radius, std::fmin(s.radius, rf));
+        p.index = std::uint32_t(k);
+        out.extent = most(out.extent, reach);
+        out.min_radius = least(out.min_radius, least(s.radius, rf));
     }
     // c ± r rounds to double before `below`/`above`; the per-ray pad's 8·u_float·M term
     // (bvh_traverse.hpp) is far larger than that.
-    const BvhInput in{box.data(), box.data() + n, box.data() + 2 * n, box.data() + 3 * n, box.data() + 4 * n,
-                      box.data() + 5 * n, n};
-    std::vector<std::uint32_t> order;
-    build_bvh(in, std::min(leaf_max, 16), out, order);
+    build_bvh(prims, std::min(leaf_max, 16), out);
     std::vector<std::uint32_t> ids(n);
-    for (std::size_t k = 0; k < n; ++k) ids[k] = sphere_ids[order[k]];
+    for (std::size_t k = 0; k < n; ++k) ids[k] = sphere_ids[prims[k].index];
     return ids;
 }
 

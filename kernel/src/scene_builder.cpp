@@ -13,14 +13,25 @@
 
 namespace lanecast {
 
-SceneBuilder& SceneBuilder::add(const SphereDesc& s) { objects_.push_back({true, s, {}}); return *this; }
-SceneBuilder& SceneBuilder::add(const PlaneDesc& p) { objects_.push_back({false, {}, p}); return *this; }
+SceneBuilder& SceneBuilder::add(const SphereDesc& s) {
+    slot_.push_back(std::uint32_t(spheres_.size()));
+    spheres_.push_back(s);
+    return *this;
+}
+SceneBuilder& SceneBuilder::add(const PlaneDesc& p) {
+    slot_.push_back(std::uint32_t(planes_.size()) | 0x80000000u);
+    planes_.push_back(p);
+    return *this;
+}
 SceneBuilder& SceneBuilder::epsilon(double e) { epsilon_ = e; return *this; }
 SceneBuilder& SceneBuilder::quadratic(Quadratic q) { quadratic_ = q; return *this; }
 SceneBuilder& SceneBuilder::background(Color c) { background_ = c; return *this; }
 SceneBuilder& SceneBuilder::isa(Isa i) { isa_ = i; return *this; }
 SceneBuilder& SceneBuilder::accel(Accel a) { accel_ = a; return *this; }
-SceneBuilder& SceneBuilder::reserve(std::size_t n) { objects_.reserve(n); return *this; }
+SceneBuilder& SceneBuilder::reserve(std::size_t n) {
+    slot_.reserve(n), spheres_.reserve(n);
+    return *this;
+}
 
 namespace {
 
@@ -113,35 +124,29 @@ Expected<Scene> SceneBuilder::build(Precisions p) const try {
     const bool want_float = p != Precisions::double_only;
     if (!std::isfinite(epsilon_) || epsilon_ < 0) return Expected<Scene>::failure(ErrorCode::invalid_argument, "epsilon: must be finite and >= 0");
     if (!valid_color(background_)) return Expected<Scene>::failure(ErrorCode::invalid_argument, "background: components must be finite and >= 0");
-    if (objects_.size() > kMaxObjects)
+    if (slot_.size() > kMaxObjects)
         return Expected<Scene>::failure(ErrorCode::too_many_objects, "objects: more than 2^31 - 1 objects (ids are 32-bit)");
-    if (want_float && objects_.size() > kFloatMaxObjects)
+    if (want_float && slot_.size() > kFloatMaxObjects)
         return Expected<Scene>::failure(ErrorCode::too_many_objects, "objects: more than 2^31 - 2^24 objects cannot be answered in float (build for double only)");
     auto isa = detail::resolve_isa(isa_);
     if (!isa) return Expected<Scene>::failure(isa.code(), isa.error());
 
-    auto impl = std::make_shared<Scene::Impl>();
-    const std::size_t n_planes = std::size_t(std::count_if(objects_.begin(), objects_.end(), [](const Object& o) { return !o.is_sphere; }));
-    impl->slot.reserve(objects_.size());
-    impl->sphere_desc.reserve(objects_.size() - n_planes);
-    impl->plane_desc.reserve(n_planes);
-    for (std::size_t id = 0; id < objects_.size(); ++id) {
-        const Object& o = objects_[id];
-        const Problem err = o.is_sphere ? check(id, o.sphere, want_float) : check(id, o.plane, want_float);
+    for (std::size_t id = 0; id < slot_.size(); ++id) {
+        const std::uint32_t k = slot_[id];
+        const Problem err = (k & 0x80000000u) == 0 ? check(id, spheres_[k], want_float)
+                                                   : check(id, planes_[k & 0x7FFFFFFFu], want_float);
         if (err.code != ErrorCode::none) return Expected<Scene>::failure(err.code, err.message);
-        if (o.is_sphere) {
-            impl->slot.push_back(std::uint32_t(impl->sphere_desc.size()));
-            impl->sphere_desc.push_back(o.sphere);
-        } else {
-            // Scale by the largest component first so that |n|² cannot overflow or underflow.
-            PlaneDesc plane = o.plane;
-            const double m = max_abs(plane.normal);
-            const Vec3 n{plane.normal.x / m, plane.normal.y / m, plane.normal.z / m};
-            const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-            plane.normal = {n.x / len, n.y / len, n.z / len};
-            impl->slot.push_back(std::uint32_t(impl->plane_desc.size()) | 0x80000000u);
-            impl->plane_desc.push_back(plane);
-        }
+    }
+    auto impl = std::make_shared<Scene::Impl>();
+    impl->slot = slot_;
+    impl->sphere_desc = spheres_;
+    impl->plane_desc = planes_;
+    for (PlaneDesc& plane : impl->plane_desc) {
+        // Scale by the largest component first so that |n|² cannot overflow or underflow.
+        const double m = max_abs(plane.normal);
+        const Vec3 n{plane.normal.x / m, plane.normal.y / m, plane.normal.z / m};
+        const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+        plane.normal = {n.x / len, n.y / len, n.z / len};
     }
     impl->spheres = impl->sphere_desc.size(), impl->planes = impl->plane_desc.size();
     impl->background = background_;

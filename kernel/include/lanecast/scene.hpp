@@ -79,12 +79,11 @@ public:
     [[nodiscard]] Expected<Scene> build(Precisions p = Precisions::both) const;
 
 private:
-    struct Object {
-        bool is_sphere;
-        SphereDesc sphere;
-        PlaneDesc plane;
-    };
-    std::vector<Object> objects_;
+    // Descriptions by kind; slot_[id] is the index into spheres_, or into planes_ with bit 31
+    // set (the layout the built scene keeps, so build copies instead of re-sorting).
+    std::vector<SphereDesc> spheres_;
+    std::vector<PlaneDesc> planes_;
+    std::vector<std::uint32_t> slot_;
     double epsilon_ = 1e-6;
     Quadratic quadratic_ = Quadratic::stable;
     Color background_{};
