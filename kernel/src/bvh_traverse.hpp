@@ -163,6 +163,8 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
                 if constexpr (AnyHit) {
                     if (xsimd::any(ok & (t < B(best_t)))) return true;
                 } else {
+                    ok = ok & (t <= B(best_t));  // only nearer roots or ties can change the answer
+                    if (xsimd::none(ok)) continue;
                     alignas(64) T ts[W];
                     alignas(64) std::int32_t ids[W];
                     xsimd::select(ok, t, S::inf()).store_aligned(ts);
