@@ -10,25 +10,49 @@
 // packet, and a leaf costs count/step solves instead of one per ray.
 #include "bvh_packet_box.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
 
-/// Whether the active rays of a packet share one direction octant (each component's sign,
-/// −0 counting as negative): the test that sends a general packet down the packet traversal
-/// rather than one ray at a time. Sign-coherent rays enter a node's children in nearly the
-/// same order, which is what makes walking together pay (measured: bench/perf scale rows).
+/// Direction component a of ray l of a general or coherent packet.
 template <class T>
-inline bool same_octant(const RayPacket<T>& p, LaneMask mask) noexcept {
-    int first = -1;
+inline T dir(const RayPacket<T>& p, int l, int a) noexcept { return a == 0 ? p.dx[l] : a == 1 ? p.dy[l] : p.dz[l]; }
+template <class T>
+inline T dir(const CoherentPacket<T>& p, int, int a) noexcept { return a == 0 ? p.dx : a == 1 ? p.dy : p.dz; }
+
+/// Whether the active rays of a packet are coherent enough to walk a BVH of extent `extent`
+/// (Bvh::extent) together: one direction octant (−0 counts as negative), origins within
+/// extent/64 of each other and directions, each scaled to a largest component of 1, within
+/// 1/8 of each other per component. Lanes that are not rays (non-finite, zero direction) miss
+/// either way and are ignored. Measured on the `scale/` and `occluded/` rows: pinhole packets
+/// (one origin, adjacent pixels) gain, while shadow rays from scattered hit points share an
+/// octant but not their origins, and walking together made them slower than brute force
+/// (their hull spans the scene).
+template <class T, class Packet>
+inline bool coherent(const Packet& p, LaneMask mask, double extent) noexcept {
+    double o_lo[3], o_hi[3], d_lo[3], d_hi[3];
+    for (int a = 0; a < 3; ++a) o_lo[a] = d_lo[a] = INFINITY, o_hi[a] = d_hi[a] = -INFINITY;
+    int octant = -1;
     for (int l = 0; l < kPacketSize; ++l) {
         if (((mask >> l) & 1u) == 0) continue;
-        const int o = (std::signbit(p.dx[l]) ? 1 : 0) | (std::signbit(p.dy[l]) ? 2 : 0) | (std::signbit(p.dz[l]) ? 4 : 0);
-        if (first < 0) first = o;
-        else if (o != first) return false;
+        const double o[3] = {double(p.ox[l]), double(p.oy[l]), double(p.oz[l])};
+        const double d[3] = {double(dir(p, l, 0)), double(dir(p, l, 1)), double(dir(p, l, 2))};
+        const double m = std::max(std::fabs(d[0]), std::max(std::fabs(d[1]), std::fabs(d[2])));
+        if (!(m > 0 && m <= 1e308) || !(std::fabs(o[0]) + std::fabs(o[1]) + std::fabs(o[2]) <= 1e308)) continue;
+        const int oct = (std::signbit(d[0]) ? 1 : 0) | (std::signbit(d[1]) ? 2 : 0) | (std::signbit(d[2]) ? 4 : 0);
+        if (octant >= 0 && oct != octant) return false;
+        octant = oct;
+        for (int a = 0; a < 3; ++a) {
+            o_lo[a] = std::min(o_lo[a], o[a]), o_hi[a] = std::max(o_hi[a], o[a]);
+            d_lo[a] = std::min(d_lo[a], d[a] / m), d_hi[a] = std::max(d_hi[a], d[a] / m);
+        }
     }
+    for (int a = 0; a < 3; ++a)
+        if (o_hi[a] - o_lo[a] > extent / 64 || d_hi[a] - d_lo[a] > 0.125) return false;
     return true;
 }
 
