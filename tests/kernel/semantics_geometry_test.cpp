@@ -3,6 +3,9 @@
 #include "named_cases.hpp"
 #include "packets.hpp"
 
+#include <bound_report.hpp>
+
+#include <algorithm>
 #include <cmath>
 
 namespace lctest {
@@ -80,12 +83,33 @@ TYPED_TEST(SemanticsGeometry, ExactForNamedCases) {
     });
 }
 
+// The normal (p − c)/r is unit length exactly as far as the hit point p lies on the sphere:
+// |n| − 1 = (|p − c| − r)/r. Stable puts p within a few u·(S + |c|)/r of the surface. Textbook's
+// b² − 4ac carries an error of ~u·b² = 4u(f·d)², which moves p off the surface by up to
+// u·|f|²/r (docs/design.md §12), so its |n| − 1 also grows as u·(|f|/r)²: seeds 9, 12, 18, 22
+// and 23 (small spheres seen from afar, (S + 20)/r ≈ 120–270) showed up to 7.1e-4 in float and
+// 1.0e-12 in double, past a tolerance linear in S/r; the reference's normal is the same
+// (semantics_geometry_oracle_test.cpp). Not a kernel bug: textbook's documented error.
+// Measured max of ||n| − 1| / unit over seeds 1..30 (tests/seed_sweep): stable 0.92 (float),
+// 0.60 (double); textbook 1.35, 1.30. The point, component and plane tolerances below are
+// a-priori rounding bounds of the few operations between t and them, not measured ones.
+constexpr double kUnitNormalStable = 2, kUnitNormalTextbook = 4;
+
+// The unit of ||n| − 1| for a ray from o with scale S = |o| + t|d| against sphere s.
+double unit_normal_unit(double u, double S, const lanecast::SphereDesc& s, double f, bool textbook) {
+    const double q = f / s.radius;
+    return u * (1 + (S + 20) / s.radius + (textbook ? q * q : 0));
+}
+
 // For random rays: misses are NaN; a winner's point lies on it, its normal is unit length and
 // outward; asking for geometry does not change the hits.
 TYPED_TEST(SemanticsGeometry, ConsistentForRandomRays) {
     using T = TypeParam;
     const double u = std::numeric_limits<T>::epsilon();
     for_each_config([&](const Config& config) {
+        const bool textbook = config.quadratic == lanecast::Quadratic::textbook;
+        const double unit_bound = textbook ? kUnitNormalTextbook : kUnitNormalStable;
+        double worst_unit_normal = 0;
         Rng rng(test_seed());
         const auto objects = random_objects(rng, 9, Mix::mixed);
         auto scene = builder_for(objects, config).build();
@@ -115,7 +139,12 @@ TYPED_TEST(SemanticsGeometry, ConsistentForRandomRays) {
                 if (scene->is_sphere(id)) {
                     const lanecast::SphereDesc s = scene->sphere(id);
                     const double tol = 16 * u * (1 + (scale + 20) / s.radius);
-                    EXPECT_NEAR(std::sqrt(nx * nx + ny * ny + nz * nz), 1, tol) << where;
+                    const double f = std::hypot(double(rays[l].ox) - T(s.center.x), double(rays[l].oy) - T(s.center.y),
+                                                double(rays[l].oz) - T(s.center.z));
+                    const double unit_error = std::fabs(std::sqrt(nx * nx + ny * ny + nz * nz) - 1) /
+                                              unit_normal_unit(u, scale, s, f, textbook);
+                    worst_unit_normal = std::max(worst_unit_normal, unit_error);
+                    EXPECT_LE(unit_error, unit_bound) << where << ": ||n| - 1| in units";
                     EXPECT_NEAR(nx, (double(g.px[l]) - T(s.center.x)) / T(s.radius), tol) << where;
                     EXPECT_NEAR(ny, (double(g.py[l]) - T(s.center.y)) / T(s.radius), tol) << where;
                     EXPECT_NEAR(nz, (double(g.pz[l]) - T(s.center.z)) / T(s.radius), tol) << where;
@@ -131,6 +160,8 @@ TYPED_TEST(SemanticsGeometry, ConsistentForRandomRays) {
                 EXPECT_NEAR(double(g.px[l]), rays[l].ox + double(hits.t[l]) * rays[l].dx, 4 * u * scale) << where;
             }
         }
+        lanecast::bounds::report_bound(std::string("geometry unit-normal ") + precision_name<T>() + " " + describe(config),
+                                       worst_unit_normal, unit_bound);
     });
 }
 
