@@ -18,6 +18,7 @@ RootGeometry measure(const QuadObject& obj, const QVec& o, const QVec& d, quad e
         m.tangent = qabs(l - obj.r) <= k8u * (flen + obj.r);
         m.overflow = f * f > quad(std::numeric_limits<T>::max());
         m.real = l <= obj.r;
+        m.cancels = dd * (obj.r - l) * (obj.r + l) <= 16 * u * (f * d) * (f * d);
         if (m.real) {
             const quad half_chord = sqrtq((obj.r - l) * (obj.r + l));
             m.lo = tc - half_chord / nd, m.hi = tc + half_chord / nd;

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -56,8 +58,32 @@ TEST(Overflow, ObliqueRayGivesMissOrEntryRoot) {
     named<double>(c, dist, false);
 }
 
-// The overflow family: prints how often float answers with the entry root rather than a miss
-// (measured, stable: general 0 of 588 hits, coherent 56 of 579, ortho-coherent all 2200).
+// The exit roots of one evaluation: every ray judged kExitRoot, except, for textbook, the rays
+// inside its cancellation band (RootGeometry::cancels), where b² − 4ac is below its own rounding
+// error and either root may come out. `excused` counts those.
+template <class T>
+std::vector<std::string> exit_roots(const numerics::ReferencedFamily<T>& rf, const numerics::FamilyHits<T>& hits,
+                                    lanecast::Quadratic q, std::size_t& excused) {
+    std::vector<std::string> out;
+    for (std::size_t k = 0; k < rf.refs.size(); ++k)
+        for (std::size_t i = 0; i < hits[k].size(); ++i) {
+            const numerics::Verdict v = numerics::judge(rf.refs[k], i, hits[k][i]);
+            if ((v.hard & numerics::kExitRoot) == 0) continue;
+            if (q == lanecast::Quadratic::textbook && rf.refs[k].winners()[i].cancels) ++excused;
+            else out.push_back("case " + std::to_string(k) + ": " + numerics::describe(rf.refs[k], i, hits[k][i], v));
+        }
+    return out;
+}
+
+// The overflow family, both formulations: no exit root, but for textbook inside its
+// cancellation band. Seeds 10 and 26 (tests/seed_sweep) each drew one textbook ray in that
+// band (seed 10: |f| = 8.2e18, so nothing overflows, b² = 2.7e38 just below float's range, and
+// a(r² − l²)/(f·d)² ≈ 1e-8 < 16u): its discriminant is rounding noise, so it returned a root
+// nearer the exit than the entry. That is textbook's documented loss (the family matrix counts
+// it, stiff_bounds.cpp), not a breach of the overflow contract of docs/design.md §6, which
+// holds: no exit root from stable anywhere, none from textbook outside the band. Prints how
+// often float answers with the entry root rather than a miss (measured, stable: general 0 of
+// 588 hits, coherent 56 of 579, ortho-coherent all 2200).
 TEST(Overflow, FamilyNeverReturnsTheExitRoot) {
     const numerics::FamilyInfo& info = *numerics::find_family("overflow");
     for (const numerics::Mode mode : info.modes) {
@@ -67,14 +93,18 @@ TEST(Overflow, FamilyNeverReturnsTheExitRoot) {
         for (const auto q : {lanecast::Quadratic::stable, lanecast::Quadratic::textbook})
             for (const numerics::Path path : numerics::kAllPaths) {
                 if (!numerics::applicable(path, mode)) continue;
-                SCOPED_TRACE(std::string(numerics::to_string(mode)) + " " + numerics::to_string(path) + " seed " +
-                             std::to_string(stiff::family_seed(info.name, mode)));
-                const auto s = numerics::evaluate<float>(*rf, q, lanecast::Isa::best, path);
+                SCOPED_TRACE(std::string(numerics::to_string(mode)) + " " + numerics::to_string(path) + " " +
+                             stiff::to_string(q) + " seed " + std::to_string(stiff::family_seed(info.name, mode)));
+                numerics::FamilyHits<float> hits;
+                const auto s = numerics::evaluate<float>(*rf, q, lanecast::Isa::best, path, &hits);
                 ASSERT_TRUE(s.has_value()) << s.error();
-                EXPECT_EQ(s->hard_count(numerics::kExitRoot), 0u) << "exit roots returned";
-                if (q == lanecast::Quadratic::stable)
-                    std::printf("[overflow] float %-8s %-15s entry roots %zu, allowed misses %zu, of %zu rays\n",
-                                numerics::to_string(mode), numerics::to_string(path), s->compared, s->ambiguous, s->rays);
+                std::size_t excused = 0;
+                const std::vector<std::string> bad = exit_roots(*rf, hits, q, excused);
+                EXPECT_TRUE(bad.empty()) << bad.size() << " exit roots, the first: " << bad.front();
+                std::printf("[overflow] float %-8s %-15s %-8s entry roots %zu, allowed misses %zu, textbook band "
+                            "exit roots %zu, of %zu rays\n",
+                            numerics::to_string(mode), numerics::to_string(path), stiff::to_string(q), s->compared,
+                            s->ambiguous, excused, s->rays);
             }
     }
 }

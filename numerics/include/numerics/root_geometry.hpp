@@ -34,6 +34,10 @@ struct RootGeometry {
     bool tangent = false;   ///< sphere tangency band, or plane parallel band
     bool near_eps = false;  ///< a root within `reach` of epsilon
     bool overflow = false;  ///< |f|² beyond T's largest finite value (spheres)
+    /// Sphere: a(r² − l*²) ≤ 16u(f·d)², where textbook's discriminant b² − 4ac = 4a(r² − l*²)
+    /// is below its own rounding error: b² and 4ac each carry a few u of b² = 4(f·d)² and
+    /// nearly cancel, so the error reaches ~16u·b². Inside, textbook may return either root.
+    bool cancels = false;
 };
 
 /// `obj` against the ray o + t d with acceptance epsilon `eps`; u, the bands and the
