@@ -12,6 +12,7 @@ void ErrorStats::add(const Verdict& v, const std::string& where) {
         ++compared;
         errors.push_back(v.error);
         conditioned.push_back(v.conditioned);
+        if (v.kappa <= kWellConditioned) well_conditioned.push_back(v.error);
         max_ulps = std::max(max_ulps, v.ulps);
         max_rel = std::max(max_rel, v.rel);
     }
@@ -28,6 +29,7 @@ void ErrorStats::merge(const ErrorStats& o) {
     hard_rays_ += o.hard_rays_;
     errors.insert(errors.end(), o.errors.begin(), o.errors.end());
     conditioned.insert(conditioned.end(), o.conditioned.begin(), o.conditioned.end());
+    well_conditioned.insert(well_conditioned.end(), o.well_conditioned.begin(), o.well_conditioned.end());
     max_ulps = std::max(max_ulps, o.max_ulps);
     max_rel = std::max(max_rel, o.max_rel);
     for (const std::string& e : o.examples)

@@ -112,6 +112,7 @@ Verdict judge(const QuadReference<T>& ref, std::size_t i, const lanecast::Hit<T>
     v.compared = true;
     v.error = double(diff * nd / (u * mr.metric_scale));
     v.conditioned = double(diff * nd / (u * mr.metric_scale * mr.kappa));
+    v.kappa = double(mr.kappa);
     v.rel = double(diff / qabs(a.t));
     v.ulps = double(std::llabs(ordinal(got.t) - ordinal(T(a.t))));
     return v;

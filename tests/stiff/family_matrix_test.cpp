@@ -1,6 +1,7 @@
 // Every family × precision × formulation, on every path that computes t and every ISA:
 // no hard failure, no misclassification outside the ambiguity bands (stable; textbook within
-// its measured counts), error quantiles within the measured bounds, identical answers on
+// its measured counts), error quantiles within the measured bounds (the raw maximum only over
+// well-conditioned rays, see stiff_bounds.cpp), identical answers on
 // every ISA, and the binned render identical to the unbinned one (docs/design.md §10).
 #include "stiff_bounds.hpp"
 #include "stiff_cache.hpp"
@@ -47,7 +48,7 @@ std::string first_difference(const FamilyHits<T>& a, const FamilyHits<T>& b) {
 void expect_within(const numerics::ErrorStats& s, const stiff::Bound& b, const std::string& name) {
     using lanecast::bounds::report_bound;
     report_bound("stiff " + name + " p99", s.quantile(0.99), b.p99);
-    report_bound("stiff " + name + " max", s.max_error(), b.max);
+    report_bound("stiff " + name + " max_well", s.max_well_conditioned(), b.max_well);
     report_bound("stiff " + name + " cond_max", s.conditioned_quantile(1), b.cond_max);
     report_bound("stiff " + name + " misclassified", double(s.misclassified), double(b.misclassified));
     report_bound("stiff " + name + " hard", double(s.hard_total()), double(b.hard));
@@ -56,7 +57,7 @@ void expect_within(const numerics::ErrorStats& s, const stiff::Bound& b, const s
     EXPECT_LE(s.hard_total(), b.hard) << "rays with hard failures" << examples;
     EXPECT_LE(s.misclassified, b.misclassified) << "misclassified outside the bands" << examples;
     EXPECT_LE(s.quantile(0.99), b.p99) << "p99 scale-normalized error";
-    EXPECT_LE(s.max_error(), b.max) << "max scale-normalized error";
+    EXPECT_LE(s.max_well_conditioned(), b.max_well) << "max scale-normalized error where kappa <= 4";
     EXPECT_LE(s.conditioned_quantile(1), b.cond_max) << "max conditioned error";
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// The bounds the stiff suite asserts per family, precision and formulation: measured with the
-// default seeds over every mode, path and ISA (the numbers in stiff_bounds.cpp's comments),
-// then given headroom. Errors are in units of u (2^-24 float, 2^-53 double); see
+// The bounds the stiff suite asserts per family, precision and formulation: measured over the
+// default seeds and seeds 1..30, every mode, path and ISA (the numbers in stiff_bounds.cpp's
+// comments), then given headroom. Errors are in units of u (2^-24 float, 2^-53 double); see
 // numerics/verdict.hpp for the metrics.
 #include <lanecast/scene.hpp>
 
@@ -12,7 +12,7 @@ namespace stiff {
 
 struct Bound {
     double p99;                 ///< scale-normalized error, 99th percentile, per mode and path
-    double max;                 ///< scale-normalized error, maximum
+    double max_well;            ///< scale-normalized error, maximum over rays with kappa ≤ 4 (ErrorStats::kWellConditioned)
     double cond_max;            ///< conditioned error (error / kappa), maximum
     std::size_t misclassified;  ///< misclassified rays per mode and path, at most
     std::size_t hard;           ///< rays with a hard failure per mode and path, at most

@@ -16,10 +16,15 @@ struct ErrorStats {
     std::size_t hard[kHardKinds] = {};   ///< per Hard bit
     std::vector<double> errors;          ///< scale-normalized error of every compared ray
     std::vector<double> conditioned;     ///< conditioned error of every compared ray
+    std::vector<double> well_conditioned;  ///< scale-normalized error of the compared rays with kappa ≤ kWellConditioned
     double max_ulps = 0, max_rel = 0;
     std::vector<std::string> examples;   ///< the first kMaxExamples failing rays, described
 
     static constexpr std::size_t kMaxExamples = 5;
+    /// kappa ≤ 4 (a sphere: l* ≤ 0.95 r; a plane: ≥ 14.5° from the ray): the raw error there
+    /// is the formula's own, at most 4× the conditioned error. Beyond, kappa grows without
+    /// bound towards tangency, so the raw maximum over more rays is the maximum of a heavy tail.
+    static constexpr double kWellConditioned = 4;
 
     /// Counts one verdict; `where` (a describe() line) is kept if it failed and room is left.
     void add(const Verdict& v, const std::string& where);
@@ -32,6 +37,8 @@ struct ErrorStats {
     /// The q-quantile (0 ≤ q ≤ 1, nearest rank) of `errors`; 0 when nothing was compared.
     [[nodiscard]] double quantile(double q) const { return quantile_of(errors, q); }
     [[nodiscard]] double max_error() const { return quantile(1); }
+    /// The largest scale-normalized error among the rays with kappa ≤ kWellConditioned; 0 if none.
+    [[nodiscard]] double max_well_conditioned() const { return quantile_of(well_conditioned, 1); }
     /// The same over `conditioned`.
     [[nodiscard]] double conditioned_quantile(double q) const { return quantile_of(conditioned, q); }
     /// The q-quantile (nearest rank) of `v`, 0 if empty.

@@ -47,6 +47,7 @@ struct Verdict {
     bool compared = false;       ///< same object and root as the reference, outside the bands: errors below are set
     double error = 0;            ///< scale-normalized t error
     double conditioned = 0;      ///< error / kappa: what is left once the problem's conditioning is divided out
+    double kappa = 1;            ///< the condition factor of t for the reference's object (root_geometry.hpp)
     double ulps = 0;             ///< ulp distance to round_T(t*)
     double rel = 0;              ///< |t − t*| / t*
     bool ambiguous = false;      ///< differs from the reference, explained by a band
