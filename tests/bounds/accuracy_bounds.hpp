@@ -35,6 +35,10 @@ template <class T>
 /// Direction exactly (0, 0, −1), same precision: stable in ulp(|o − c| + r) of the winning
 /// sphere (ulp of t for a plane); textbook bit for bit (tests/kernel/equivalence_coherent_test.cpp).
 inline constexpr ErrorBound kOrthoStable{8, 2};
+/// Renders, stable, against scalar_ref: that error divided by the pixel's condition factor
+/// 1 + ρ/√(r² − ρ²), which grows towards the rim (tests/kernel/render_oracle_test.cpp).
+/// Seeds 1..30: max 1.89, p99.9 0.92, float and double (raw: 9.1 and 7.4 next to a rim).
+inline constexpr ErrorBound kOrthoRenderConditioned{4, 2};
 inline constexpr ErrorBound kOrthoTextbook{0, 0};
 
 /// Float kernel against the double reference from the same float inputs: relative t error,

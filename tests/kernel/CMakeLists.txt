@@ -44,7 +44,9 @@ lanecast_add_test(kernel_render_test
   render_figures_test.cpp
   render_tracers_test.cpp
   render_display_test.cpp
-  render_frame_test.cpp)
+  render_frame_test.cpp
+  render_parallel_plane_test.cpp
+  render_grazing_plane_test.cpp)
 target_link_libraries(kernel_render_test PRIVATE lanecast_kernel_test_support lanecast::scenefile)
 
 lanecast_add_test(kernel_pinhole_test

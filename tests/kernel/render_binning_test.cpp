@@ -14,11 +14,6 @@ template <class T>
 class RenderBinning : public ::testing::Test {};
 TYPED_TEST_SUITE(RenderBinning, RealTypes, RealTypeNames);
 
-template <class T>
-constexpr lanecast::Precision precision_of() {
-    return sizeof(T) == sizeof(float) ? lanecast::Precision::f32 : lanecast::Precision::f64;
-}
-
 // The pixel rays of eq. 3.10 through CoherentPacket::intersect, row by row.
 template <class T>
 Frame via_coherent(const Scene& scene, const lanecast::ViewPlane& vp) {
@@ -39,25 +34,6 @@ Frame via_coherent(const Scene& scene, const lanecast::ViewPlane& vp) {
         }
     }
     return f;
-}
-
-// Renders `objects` through `vp` in T for every config, binned and unbinned, and calls
-// check(frame) for each render.
-template <class T, class Check>
-void for_each_render(const std::vector<ObjectDesc>& objects, const lanecast::ViewPlane& vp, Check&& check) {
-    for_each_config([&](const Config& c) {
-        auto scene = builder_for(objects, c).build();
-        ASSERT_TRUE(scene.has_value()) << scene.error();
-        for (const bool binning : {true, false}) {
-            SCOPED_TRACE(binning ? "binned" : "unbinned");
-            lanecast::RenderOptions opt;
-            opt.precision = precision_of<T>();
-            opt.binning = binning;
-            const Frame f = render_or_fail(*scene, vp, opt);
-            ASSERT_EQ(f.id.size(), std::size_t(vp.hres * vp.vres));
-            check(f);
-        }
-    });
 }
 
 TYPED_TEST(RenderBinning, BinnedEqualsUnbinnedEqualsCoherent) {
@@ -99,7 +75,7 @@ TYPED_TEST(RenderBinning, StraddlingBehindAndOutside) {
         sphere({-15, 8, 106}, 6),     // touches zw from behind at pixel (22, 5): its ray starts on
                                       // the surface pointing out, so the sphere is invisible
     };
-    for_each_render<T>(objects, vp, [&](const Frame& f) {
+    for_each_render<T>(objects, vp, [&](const Frame& f, const Scene&, const Config&) {
         for (int r = 0; r < vp.vres; ++r)
             for (int col = 0; col < vp.hres; ++col) {
                 const std::size_t i = std::size_t(r * vp.hres + col);
@@ -124,7 +100,7 @@ TYPED_TEST(RenderBinning, TiesGoToTheLowerId) {
     vp.hres = 33, vp.vres = 27;  // odd: a pixel centre lies on the axis
     const std::vector<ObjectDesc> objects = {sphere({40, 40, 0}, 3), sphere({-6, 5, 5}, 4), sphere({0, 0, 0}, 10),
                                              sphere({-6, 5, 5}, 4), sphere({0, 0, -5}, 15), plane({0, 0, -30}, {0, 0, 1})};
-    for_each_render<T>(objects, vp, [&](const Frame& f) {
+    for_each_render<T>(objects, vp, [&](const Frame& f, const Scene&, const Config&) {
         const std::size_t axis = std::size_t(13 * vp.hres + 16);
         EXPECT_EQ(f.id[axis], 2) << "spheres 2 and 4 tie at t = 90 on the axis";
         EXPECT_EQ(f.t[axis], 90.0);

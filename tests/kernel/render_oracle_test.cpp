@@ -1,13 +1,17 @@
 // The renderer against an independent oracle (docs/design.md §7, §10): every pixel of every render
 // of the sweep, binned and unbinned, against scalar_ref in the same precision and formulation
-// (stable: ids identical outside the ambiguity band, t within the orthographic bound of
-// tests/bounds/accuracy_bounds.hpp; textbook: d·d = 1 makes the kernel's hoisted 1/(2a) exact,
+// (stable: ids identical outside the ambiguity band, t within the conditioned orthographic
+// bound of tests/bounds/accuracy_bounds.hpp; textbook: d·d = 1 makes the kernel's hoisted 1/(2a) exact,
 // so every pixel, band included, has the reference's id and t bit for bit) — so textbook
 // renders, which share the coherent kernel with CoherentPacket::intersect, are checked against
 // code that is not the kernel's.
 #include "equivalence_bounds.hpp"
 #include "render_support.hpp"
 #include "tally.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace lctest {
 namespace {
@@ -18,13 +22,6 @@ template <class T>
 class RenderOracle : public ::testing::Test {};
 TYPED_TEST_SUITE(RenderOracle, RealTypes, RealTypeNames);
 
-// Pixel (r, c)'s ray as the renderer forms it in T (eq. 3.10).
-template <class T>
-lanecast::Ray<T> pixel_ray(const lanecast::ViewPlane& vp, int r, int c) {
-    const T s = T(vp.pixel_size);
-    return {s * T((c + 0.5) - 0.5 * vp.hres), s * T((r + 0.5) - 0.5 * vp.vres), T(vp.zw), T(0), T(0), T(-1)};
-}
-
 // The reference's answer for every pixel of one scene (it depends on neither ISA nor binning).
 template <class T>
 struct PixelRefs {
@@ -32,7 +29,22 @@ struct PixelRefs {
     std::vector<lanecast::Hit<T>> want;
     std::vector<bool> ambiguous;
     std::vector<T> scale;  ///< |o − c| + r of the reference's sphere (0: a plane or a miss)
+    std::vector<double> kappa;  ///< condition factor of t at the pixel (ortho_kappa)
 };
+
+// The ortho solve t = fz ∓ √Δ, Δ = r² − Δx² − Δy², and the reference's general stable solve
+// both round Δ to ~u·r², which moves √Δ by (r/√Δ)·u·r/2: towards the rim two correct solves
+// differ by ~kappa ulps of |o − c| + r, kappa = 1 + ρ/√(r² − ρ²) (the condition factor of
+// numerics/root_geometry.hpp), up to ~100 at the band's edge (|Δ|/r² = 1e-4). Seed 25 drew a
+// pixel at ρ²/r² = 0.9988 (kappa 30) that differed by 9.1 ulps, past the raw bound of 8
+// (conditioned: 0.3). So renders measure the conditioned error, ulps / kappa.
+double ortho_kappa(const scalar_ref::World<double>& w, int id, double x, double y) {
+    const auto* s = dynamic_cast<const scalar_ref::Sphere<double>*>(w.objects[std::size_t(id)].get());
+    if (s == nullptr) return 1;
+    const double dx = x - s->get_center().x, dy = y - s->get_center().y, r = s->get_radius();
+    const double rho = std::sqrt(dx * dx + dy * dy), half_chord = std::sqrt(std::max(0.0, (r - rho) * (r + rho)));
+    return half_chord > 0 ? 1 + rho / half_chord : std::numeric_limits<double>::infinity();
+}
 
 template <class T>
 PixelRefs<T> pixel_refs(const lanecast::Scene& scene, const lanecast::ViewPlane& vp, lanecast::Quadratic q) {
@@ -45,6 +57,7 @@ PixelRefs<T> pixel_refs(const lanecast::Scene& scene, const lanecast::ViewPlane&
             p.want.push_back(oracle.same_precision(ray));
             p.ambiguous.push_back(oracle.ambiguous(ray));
             p.scale.push_back(p.want.back().id >= 0 ? ortho_scale(oracle.wide(), p.want.back().id, ray) : T(0));
+            p.kappa.push_back(p.want.back().id >= 0 ? ortho_kappa(oracle.wide(), p.want.back().id, ray.ox, ray.oy) : 1);
         }
     return p;
 }
@@ -81,8 +94,9 @@ TYPED_TEST(RenderOracle, EveryPixelMatchesScalarRef) {
                                           << want.id << " t " << want.t;
                         double error = 0;
                         if (got.id >= 0 && got.id == want.id)
-                            error = stable && refs.scale[i] > T(0) ? scaled_ulps(got.t, want.t, refs.scale[i])
-                                                                   : double(ulp_distance(got.t, want.t));
+                            error = stable && refs.scale[i] > T(0)
+                                        ? scaled_ulps(got.t, want.t, refs.scale[i]) / refs.kappa[i]
+                                        : double(ulp_distance(got.t, want.t));
                         record(tallies[(binning ? 0 : configs.size()) + k], refs.ambiguous[i], refs.rays[i], got,
                                want, error, where);
                     }
@@ -90,7 +104,8 @@ TYPED_TEST(RenderOracle, EveryPixelMatchesScalarRef) {
         }
         EXPECT_EQ(textbook_differences, 0) << "textbook render vs scalar_ref, bit for bit";
         for (const bool binning : {true, false}) {
-            const lanecast::bounds::ErrorBound& b = stable ? lanecast::bounds::kOrthoStable : lanecast::bounds::kOrthoTextbook;
+            const lanecast::bounds::ErrorBound& b =
+                stable ? lanecast::bounds::kOrthoRenderConditioned : lanecast::bounds::kOrthoTextbook;
             // The band excludes more than in the packet sweeps: render scenes have spheres
             // straddling the view plane and, in the s = 1e4 scene, far small spheres whose every
             // pixel lies in textbook's band aΔ/(f·d)² < 1e-4 (measured 27%; textbook is compared

@@ -26,6 +26,19 @@ RenderScene random_render_scene(Rng& rng, const std::string& name, lanecast::Vie
     return out;
 }
 
+namespace {
+
+// True if the scene's first sphere certainly covers a pixel centre, seen from in front: its
+// centre lies inside the window and below zw, and r ≥ the pixel size (> the half-diagonal to the
+// nearest pixel centre).
+bool covers_a_pixel(const RenderScene& rs) {
+    const lanecast::SphereDesc& s = rs.objects.front().sphere;
+    const double w = 0.5 * rs.vp.pixel_size * rs.vp.hres, h = 0.5 * rs.vp.pixel_size * rs.vp.vres;
+    return std::fabs(s.center.x) < w && std::fabs(s.center.y) < h && s.center.z < rs.vp.zw && s.radius >= rs.vp.pixel_size;
+}
+
+}  // namespace
+
 std::vector<RenderScene> render_sweep(std::uint64_t seed) {
     Rng rng(seed);
     auto view = [](int hres, int vres, double s, double zw) {
@@ -34,7 +47,11 @@ std::vector<RenderScene> render_sweep(std::uint64_t seed) {
         return vp;
     };
     std::vector<RenderScene> out;
+    // Redrawn until its sphere covers a pixel centre from in front of the view plane (centre in
+    // the window, below zw, r ≥ one pixel), so that comparing renders of it compares something:
+    // on 24 of seeds 1..30 the first draw lay outside the window or behind the plane.
     out.push_back(random_render_scene(rng, "37x23 1 sphere", view(37, 23, 1, 100), 1, 0));
+    while (!covers_a_pixel(out.back())) out.back() = random_render_scene(rng, "37x23 1 sphere", view(37, 23, 1, 100), 1, 0);
     out.push_back(random_render_scene(rng, "37x23 40 spheres + 2 planes", view(37, 23, 1, 100), 40, 2));
     out.push_back(random_render_scene(rng, "1x1 9 spheres", view(1, 1, 1, 100), 9, 0));
     out.push_back(random_render_scene(rng, "23x17 planes only", view(23, 17, 1, 100), 0, 2));
@@ -45,7 +62,9 @@ std::vector<RenderScene> render_sweep(std::uint64_t seed) {
     out.push_back(random_render_scene(rng, "96x80 2000 spheres + 2 planes", view(96, 80, 1, 100), 2000, 2));
     out.push_back(random_render_scene(rng, "50x40 epsilon 20, 300 spheres", view(50, 40, 1, 100), 300, 0));
     out.back().epsilon = 20;
-    out.push_back(random_render_scene(rng, "31x33 epsilon 70, 100 spheres + 1 plane", view(31, 33, 1, 0), 100, 1));
+    // Pixels of 4 put the spheres and the plane up to 200 below the plane, beyond epsilon 70
+    // (with pixels of 1 everything lay within 57: on most seeds the render was empty).
+    out.push_back(random_render_scene(rng, "31x33 s=4 epsilon 70, 100 spheres + 1 plane", view(31, 33, 4, 0), 100, 1));
     out.back().epsilon = 70;
     return out;
 }

@@ -6,6 +6,7 @@
 #include "ulp.hpp"
 
 #include <lanecast/lanecast.hpp>
+#include <gtest/gtest.h>
 
 #include <cstdint>
 #include <string>
@@ -35,6 +36,38 @@ struct RenderScene {
 /// Renders and fails the test (returning an empty frame) if the render is refused.
 [[nodiscard]] lanecast::Frame render_or_fail(const lanecast::Scene& scene, const lanecast::ViewPlane& vp,
                                              const lanecast::RenderOptions& opt);
+
+/// The render precision of T.
+template <class T>
+[[nodiscard]] constexpr lanecast::Precision precision_of() {
+    return sizeof(T) == sizeof(float) ? lanecast::Precision::f32 : lanecast::Precision::f64;
+}
+
+/// Pixel (r, c)'s ray as the renderer forms it in T (eq. 3.10).
+template <class T>
+[[nodiscard]] lanecast::Ray<T> pixel_ray(const lanecast::ViewPlane& vp, int r, int c) {
+    const T s = T(vp.pixel_size);
+    return {s * T((c + 0.5) - 0.5 * vp.hres), s * T((r + 0.5) - 0.5 * vp.vres), T(vp.zw), T(0), T(0), T(-1)};
+}
+
+/// Renders `objects` through `vp` in T for every config, binned and unbinned, and calls
+/// check(frame, scene, config) for each render (inside SCOPED_TRACEs naming both).
+template <class T, class Check>
+void for_each_render(const std::vector<ObjectDesc>& objects, const lanecast::ViewPlane& vp, Check&& check) {
+    for_each_config([&](const Config& c) {
+        auto scene = builder_for(objects, c).build();
+        ASSERT_TRUE(scene.has_value()) << scene.error();
+        for (const bool binning : {true, false}) {
+            SCOPED_TRACE(binning ? "binned" : "unbinned");
+            lanecast::RenderOptions opt;
+            opt.precision = precision_of<T>();
+            opt.binning = binning;
+            const lanecast::Frame f = render_or_fail(*scene, vp, opt);
+            ASSERT_EQ(f.id.size(), std::size_t(vp.hres) * std::size_t(vp.vres));
+            check(f, *scene, c);
+        }
+    });
+}
 
 /// Number of pixels whose id or t bits differ; the first few are reported as failures.
 [[nodiscard]] long count_differences(const lanecast::Frame& a, const lanecast::Frame& b, const std::string& what);
