@@ -23,7 +23,11 @@ constexpr int kPacketsPerScene = 300;
 // Measured (default seed, 36,000 rays per entry point): max 5.9e-4, p99.9 ≤ 2.4e-5 [seeds
 // 1..30: max 7.9e-4, p99.9 ≤ 4.2e-5]. Spheres only, the scale-normalized error |Δt|·|d|/(u·S),
 // S = |o| + |c| + r (docs/design.md §8): stable max 9.4 [60], textbook max 151 [231] — the textbook
-// formula's b² − 4ac loses more.
+// formula's b² − 4ac loses more. Every entry point shares these bounds, set by the entry point
+// with the largest 30-seed maximum (relative: ortho 7.9e-4, 2.5× under the bound; normalized:
+// packet and stream 60 and 231, 2.1× and 2.2×); the others (packet relative 3.4e-4, ortho
+// normalized 11.6 and 41) sit 6–12× under them — the same float inputs through solves whose
+// tails the sweep samples more or less deeply, not a looser contract for some entry points.
 constexpr Bounds kRelative{lanecast::bounds::kFloatVsDoubleRelative.max, lanecast::bounds::kFloatVsDoubleRelative.p999};
 using lanecast::bounds::kMaxNormalizedStable;
 using lanecast::bounds::kMaxNormalizedTextbook;
