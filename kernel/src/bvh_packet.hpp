@@ -56,6 +56,14 @@ inline bool coherent(const Packet& p, LaneMask mask, double extent) noexcept {
     return true;
 }
 
+/// Node levels (from the root) tested against the packet's hull; deeper nodes are tested ray
+/// by ray. Near the root the boxes are wide and the hull is as tight as the rays; deep in a
+/// 10^6-sphere tree the boxes are smaller than the hull (8 adjacent pinhole pixels fan out
+/// wider than a sphere) and the hull visits leaves no ray enters. Measured on the
+/// `scale/<n>/pinhole/packet` rows, ratio to Embree at 10^4 / 10^5 / 10^6: hull everywhere
+/// 1.06 / 1.51 / 1.56, never 1.22 / 1.29 / 1.18, two levels 1.15 / 1.36 / 1.19 (one loaded run).
+inline constexpr unsigned kHullLevels = 2;
+
 /// The spheres of the BVH against the rays of `r` (kStep rays; lanes 2l, 2l + 1 for ray l when
 /// `Paired`), committed into `g`. Returns true when an occlusion query may stop (every valid
 /// lane occluded).
@@ -84,7 +92,8 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         best_box[l] = float_up(double(hi[k]) * br[l].to_box);
         live |= 1u << l;
     }
-    // Rays that share a hull are tested as one (bvh_packet_box.hpp); the others ray by ray.
+    // Rays that share a hull are tested as one in the top kHullLevels levels (bvh_packet_box.hpp);
+    // the others, and every ray below those levels, ray by ray.
     const bool hull = live != 0 && hull_fits(br, live);
     const PacketBox box = hull ? PacketBox::of(br, live) : PacketBox{};
     float hull_tmin = INFINITY, hull_best = -INFINITY;
@@ -92,10 +101,10 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         const int l = __builtin_ctz(b);
         hull_tmin = std::min(hull_tmin, tmin_box[l]), hull_best = std::max(hull_best, best_box[l]);
     }
-    struct Entry { std::uint32_t first, count; float t; unsigned rays; };
+    struct Entry { std::uint32_t first, count; float t; unsigned rays, depth; };
     Entry stack[512];
     int top = 0;
-    if (live != 0) stack[top++] = {0, 0, -INFINITY, live};
+    if (live != 0) stack[top++] = {0, 0, -INFINITY, live, 0};
     while (top > 0) {
         const Entry e = stack[--top];
         unsigned rays = 0;
@@ -133,7 +142,7 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         alignas(64) float child_t[kBvhWidth];
         unsigned child_rays[kBvhWidth] = {};
         for (float& v : child_t) v = INFINITY;
-        if (hull) {
+        if (hull && e.depth < kHullLevels) {
             for (unsigned bits = node_hits_hull<Arch>(nd, box, hull_tmin, hull_best, child_t); bits != 0; bits &= bits - 1)
                 child_rays[__builtin_ctz(bits)] = rays;
             rays = 0;
@@ -156,7 +165,7 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         const int base = top;
         for (int c = 0; c < kBvhWidth; ++c) {
             if (child_rays[c] == 0 || (nd.count[c] == 0 && nd.box[0][c] == INFINITY)) continue;
-            const Entry x{nd.first[c], nd.count[c], child_t[c], child_rays[c]};
+            const Entry x{nd.first[c], nd.count[c], child_t[c], child_rays[c], e.depth + 1};
             int j = top++;
             while (j > base && stack[j - 1].t < x.t) stack[j] = stack[j - 1], --j;
             stack[j] = x;
