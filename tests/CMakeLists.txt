@@ -11,7 +11,7 @@ endfunction()
 # The suites to build (tests/ subdirectories). Not cached, so a new suite here reaches every
 # build directory; the tsan preset passes -DLANECAST_TEST_SUITES=concurrency (short CI).
 if(NOT LANECAST_TEST_SUITES)
-  set(LANECAST_TEST_SUITES kernel cli stiff degenerate bvh concurrency python)
+  set(LANECAST_TEST_SUITES kernel cli stiff degenerate bvh concurrency fuzz/regressions python)
 endif()
 foreach(suite IN LISTS LANECAST_TEST_SUITES)
   if(suite STREQUAL "python" AND NOT (TARGET lanecast_python AND TARGET lanecast))

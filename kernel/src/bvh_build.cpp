@@ -69,12 +69,14 @@ private:
     // centroid extent, or the median position when the centroids coincide or the tree is deep.
     std::pair<Cluster, Cluster> split(const Cluster& c, int depth) {
         int axis = 0;
+        // In double: the extent of finite float centroids can exceed float's range.
+        auto extent_on = [&c](int a) { return double(c.centroids.hi[a]) - double(c.centroids.lo[a]); };
         for (int a = 1; a < 3; ++a)
-            if (c.centroids.hi[a] - c.centroids.lo[a] > c.centroids.hi[axis] - c.centroids.lo[axis]) axis = a;
-        const float lo = c.centroids.lo[axis], extent = c.centroids.hi[axis] - lo;
+            if (extent_on(a) > extent_on(axis)) axis = a;
+        const double lo = c.centroids.lo[axis], extent = extent_on(axis);
         if (extent > 0 && depth <= kSahDepth) {
-            const float scale = float(kBins) / extent;
-            auto bin = [&](const Prim& p) { return std::min(kBins - 1, int((p.c[axis] - lo) * scale)); };
+            const double scale = double(kBins) / extent;
+            auto bin = [&](const Prim& p) { return std::min(kBins - 1, int((double(p.c[axis]) - lo) * scale)); };
             Box boxes[kBins], cents[kBins];
             std::uint32_t counts[kBins] = {};
             for (std::uint32_t k = c.begin; k < c.end; ++k) {

@@ -26,6 +26,14 @@ float above(double x) noexcept {
     return double(f) < x && f != INFINITY ? -step_down(-f) : f;
 }
 double least(double a, double b) noexcept { return b < a ? b : a; }
+/// The middle of [lo, hi], finite whatever the bounds: a double scene's sphere beyond float's
+/// range has an infinite float box (±inf, or −inf..+inf), whose float midpoint would be inf or
+/// NaN and make the build's binning undefined. Centroids only steer the splits.
+float centre(float lo, float hi) noexcept {
+    const double m = 0.5 * double(lo) + 0.5 * double(hi);
+    constexpr double big = std::numeric_limits<float>::max();
+    return std::isnan(m) ? 0.0f : float(std::clamp(m, -big, big));
+}
 double most(double a, double b) noexcept { return b > a ? b : a; }
 }  // namespace
 
@@ -45,7 +53,7 @@ std::vector<std::uint32_t> build_scene_bvh(const Scene::Impl& scene,
             const double cf = double(float(c[a]));
             p.lo[a] = below(least(c[a] - s.radius, cf - rf));
             p.hi[a] = above(most(c[a] + s.radius, cf + rf));
-            p.c[a] = 0.5f * (p.lo[a] + p.hi[a]);
+            p.c[a] = centre(p.lo[a], p.hi[a]);
             reach += most(std::fabs(c[a]), std::fabs(cf));
         }
         p.index = std::uint32_t(k);

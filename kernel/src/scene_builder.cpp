@@ -13,14 +13,24 @@
 
 namespace lanecast {
 
+// add() and reserve() never throw (§15, §17): an object that cannot be stored makes build()
+// fail with out_of_memory; a reservation that cannot be met is a hint not taken.
 SceneBuilder& SceneBuilder::add(const SphereDesc& s) {
-    slot_.push_back(std::uint32_t(spheres_.size()));
-    spheres_.push_back(s);
+    try {
+        slot_.push_back(std::uint32_t(spheres_.size()));
+        spheres_.push_back(s);
+    } catch (const std::bad_alloc&) {
+        add_failed_ = true;
+    }
     return *this;
 }
 SceneBuilder& SceneBuilder::add(const PlaneDesc& p) {
-    slot_.push_back(std::uint32_t(planes_.size()) | 0x80000000u);
-    planes_.push_back(p);
+    try {
+        slot_.push_back(std::uint32_t(planes_.size()) | 0x80000000u);
+        planes_.push_back(p);
+    } catch (const std::bad_alloc&) {
+        add_failed_ = true;
+    }
     return *this;
 }
 SceneBuilder& SceneBuilder::epsilon(double e) { epsilon_ = e; return *this; }
@@ -29,7 +39,11 @@ SceneBuilder& SceneBuilder::background(Color c) { background_ = c; return *this;
 SceneBuilder& SceneBuilder::isa(Isa i) { isa_ = i; return *this; }
 SceneBuilder& SceneBuilder::accel(Accel a) { accel_ = a; return *this; }
 SceneBuilder& SceneBuilder::reserve(std::size_t n) {
-    slot_.reserve(n), spheres_.reserve(n);
+    try {
+        slot_.reserve(n), spheres_.reserve(n);
+    } catch (const std::bad_alloc&) {
+    } catch (const std::length_error&) {
+    }
     return *this;
 }
 
@@ -122,6 +136,7 @@ void fill(detail::SoaArrays<T>& a, const Scene::Impl& m,
 // A function-try-block: std::bad_alloc anywhere in the build becomes a failure (§15, §17).
 Expected<Scene> SceneBuilder::build(Precisions p) const try {
     const bool want_float = p != Precisions::double_only;
+    if (add_failed_) return Expected<Scene>::failure(ErrorCode::out_of_memory, "scene: out of memory while adding objects");
     if (!std::isfinite(epsilon_) || epsilon_ < 0) return Expected<Scene>::failure(ErrorCode::invalid_argument, "epsilon: must be finite and >= 0");
     if (!valid_color(background_)) return Expected<Scene>::failure(ErrorCode::invalid_argument, "background: components must be finite and >= 0");
     if (slot_.size() > kMaxObjects)

@@ -162,6 +162,30 @@ TEST(ErrorCodesDeathTest, OutOfMemoryDuringBuild) {
         ::testing::ExitedWithCode(int(ErrorCode::out_of_memory)), "out_of_memory: scene: out of memory");
 }
 
+TEST(ErrorCodes, ReserveBeyondMemoryIsAHintNotTaken) {
+    SceneBuilder b;
+    EXPECT_NO_THROW(b.reserve(std::numeric_limits<std::size_t>::max()));  // beyond max_size: length_error inside
+    EXPECT_NO_THROW(b.reserve(std::size_t(1) << 50));                     // 2^50 objects: bad_alloc inside
+    const auto scene = b.add(SphereDesc{{0, 0, 0}, 1}).build();
+    ASSERT_TRUE(scene) << scene.error();
+    EXPECT_EQ(scene->size(), 1u);
+}
+
+TEST(ErrorCodesDeathTest, OutOfMemoryWhileAdding) {
+    if (kSanitized) GTEST_SKIP() << "address-space caps do not apply under a sanitizer";
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    EXPECT_EXIT(
+        {
+            SceneBuilder b;
+            cap_address_space(16u << 20);
+            for (int i = 0; i < 400000; ++i) b.add(SphereDesc{{double(i), 0, 0}, 0.5});  // ~48 MB: add fails, quietly
+            const auto scene = b.build();
+            std::fprintf(stderr, "%s: %s\n", lanecast::to_string(scene.code()), scene.error().c_str());
+            std::_Exit(int(scene.code()));
+        },
+        ::testing::ExitedWithCode(int(ErrorCode::out_of_memory)), "out_of_memory: scene: out of memory while adding");
+}
+
 TEST(ErrorCodesDeathTest, OutOfMemoryDuringRender) {
     if (kSanitized) GTEST_SKIP() << "address-space caps do not apply under a sanitizer";
     GTEST_FLAG_SET(death_test_style, "threadsafe");

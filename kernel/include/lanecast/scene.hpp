@@ -68,7 +68,9 @@ public:
     SceneBuilder& isa(Isa i);
     /// Choose the acceleration structure (default `automatic`).
     SceneBuilder& accel(Accel a);
-    /// Reserve room for `n` objects (a host adding millions avoids regrowth).
+    /// Reserve room for `n` objects (a host adding millions avoids regrowth). A hint: if the
+    /// room cannot be allocated nothing happens. Neither add nor reserve throws; an object
+    /// that cannot be stored makes build() fail with ErrorCode::out_of_memory.
     SceneBuilder& reserve(std::size_t n);
 
     /// Validates every object. Errors name the object index, its kind and the field,
@@ -89,6 +91,7 @@ private:
     Color background_{};
     Isa isa_ = Isa::best;
     Accel accel_ = Accel::automatic;
+    bool add_failed_ = false;  ///< an add ran out of memory: build() reports out_of_memory
     friend class Scene;
 };
 
