@@ -4,6 +4,7 @@
 #include "intersect_plane.hpp"
 #include "ortho_solve.hpp"
 #include "kernel_set.hpp"
+#include "scaled_bounds.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -14,7 +15,8 @@ namespace {
 
 /// Rescales lanes whose d·d is not a normal number (|d| beyond ~2^±63 in float) by a power
 /// of two, d' = d·2^−k with k the exponent of max |d|: exact, and t' = t·2^k, so the interval
-/// [tmin, tmax] becomes [tmin·2^k, tmax·2^k] and t is scaled back by 2^−k after the traversal.
+/// becomes about [tmin·2^k, tmax·2^k] — exactly the t' whose t'·2^−k, rounded as it is reported,
+/// lies inside (tmin, tmax) (scaled_bounds.hpp) — and t is scaled back after the traversal.
 /// Rare: scalar code.
 template <class T, class Arch>
 void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd) noexcept {
@@ -31,7 +33,8 @@ void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd) noexcept
         // 2^−k must itself be a normal number: shorter directions (subnormal d) stay a miss.
         if (k <= std::numeric_limits<T>::min_exponent || k >= std::numeric_limits<T>::max_exponent - 1) continue;
         dx[l] = std::ldexp(dx[l], -k), dy[l] = std::ldexp(dy[l], -k), dz[l] = std::ldexp(dz[l], -k);
-        lo[l] = std::ldexp(lo[l], k), hi[l] = std::ldexp(hi[l], k), scale[l] = std::ldexp(T(1), -k);
+        scale[l] = std::ldexp(T(1), -k);
+        scaled_bounds(lo[l], hi[l], scale[l], lo[l], hi[l]);
     }
     r.dx = B::load_aligned(dx), r.dy = B::load_aligned(dy), r.dz = B::load_aligned(dz);
     r.eps = B::load_aligned(lo), r.tmax = B::load_aligned(hi), r.t_scale = B::load_aligned(scale);
