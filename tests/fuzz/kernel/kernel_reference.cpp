@@ -16,7 +16,8 @@ using lanecast::bounds::kBand;
 /// (tests/bounds/accuracy_bounds.hpp), applied to both precisions with T's u.
 /// Plane t bound, in the same spirit: |Δt|·|d·n| ≤ kPlane·u·(|a| + |o| + |t|·|d|)·|n|, the
 /// rounding of (a − o)·n and of d·n (about 8 roundings) with 8× to spare. Both bounds also
-/// allow K subnormal steps of T in t (gradual underflow is an absolute error, not a relative one).
+/// allow K subnormal steps of T (gradual underflow is an absolute error, not a relative one)
+/// in t and in the terms t is divided from: (a − o)·n by d·n, f·d by d·d.
 constexpr L kPlane = 64;
 /// Near-tangent band in distance from the surface: the solves may accept or reject rays that
 /// pass within K·u·(|f| + r) of the sphere (textbook: K·u·|f|²/r; docs/design.md §12, the
@@ -82,7 +83,7 @@ std::string Reference::mismatch(const Answer& a) const {
             if (!(s * (dn + 1) < range_) || !(r * r > L(std::numeric_limits<float>::min()) * (1 << 20))) return {};
             const L aa = dn * dn, b = -(fx * dx + fy * dy + fz * dz), tc = b / aa;
             const L l = norm3(fx + tc * dx, fy + tc * dy, fz + tc * dz), delta = r * r - l * l;
-            f.err = kt * (u_ * s / dn + tiny_);
+            f.err = kt * (u_ * s / dn + tiny_ * (1 + 1 / dn + 1 / aa));
             const L pass = kTangent * u_ * (s + (textbook_ ? s * s / r : 0));
             f.band = std::fabs(l - r) <= pass || std::fabs(delta) < kBand * r * r;
             f.imprecise = textbook_ && std::fabs(aa * delta) < kBand * b * b;
@@ -98,7 +99,7 @@ std::string Reference::mismatch(const Answer& a) const {
             f.on_surface = std::fabs(num) < kBand * norm3(o.x - ox, o.y - oy, o.z - oz) * nn;
             if (f.band || f.on_surface) continue;
             f.roots[0] = num / den, f.n_roots = 1;
-            f.err = kPlane * (u_ * (an + on + std::fabs(f.roots[0]) * dn) * nn / std::fabs(den) + tiny_);
+            f.err = kPlane * ((u_ * (an + on + std::fabs(f.roots[0]) * dn) * nn + tiny_) / std::fabs(den) + tiny_);
         }
     }
     // The reference's nearest accepted root, ties to the lower id (hit_bare_bones_objects).
