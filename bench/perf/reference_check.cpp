@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <type_traits>
 #include <limits>
 
 namespace lanecast::bench {
@@ -55,7 +56,10 @@ double ulp_distance(T a, T b) {
     std::memcpy(&ib, &b, sizeof b);
     if (ia < 0) ia = std::numeric_limits<U>::min() - ia;
     if (ib < 0) ib = std::numeric_limits<U>::min() - ib;
-    return std::fabs(double(ia) - double(ib));
+    // The difference in integers: converting 64-bit patterns to double first rounds them to
+    // multiples of 2^10, so 2 ulps could read as 1024 (found by fuzz_rays_csv).
+    using UU = std::make_unsigned_t<U>;
+    return double(ia > ib ? UU(ia) - UU(ib) : UU(ib) - UU(ia));
 }
 
 /// The t error of a hit on `id` in the bound's unit, and the bound.
