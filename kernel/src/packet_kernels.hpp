@@ -120,13 +120,6 @@ inline bool is_ortho(const Packet& p) noexcept {
     else return p.dx == T(0) && p.dy == T(0) && p.dz == T(-1) && (F & kTextbook) == 0;
 }
 
-/// Whether a BVH scene's packet walks the tree together (bvh_packet.hpp) rather than one ray
-/// at a time: when its rays are coherent (nearby origins, nearby directions in one octant).
-template <class T, class Packet>
-inline bool walk_together(const SceneView<T>& s, const Packet& p, LaneMask mask) noexcept {
-    return coherent<T>(p, mask, s.bvh->extent);
-}
-
 /// A packet's vector of rays over a BVH scene: the spheres by the packet traversal, then the
 /// planes (ties broken by id, as the spheres came out of id order).
 template <class T, class Arch, unsigned F, bool Ortho, bool AnyHit>
@@ -144,7 +137,7 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
                    LaneMask mask) noexcept {
     constexpr int step = kStep<T, Arch>;
     const bool ortho = is_ortho<T, F>(p);
-    if (s.bvh != nullptr && !walk_together<T>(s, p, mask)) {
+    if (s.bvh != nullptr && !coherent<T>(p, mask, s.bvh->extent)) {
         for (int l = 0; l < kPacketSize; ++l) {
             h.t[l] = std::numeric_limits<T>::infinity(), h.id[l] = -1;
             if (((mask >> l) & 1u) == 0) continue;
@@ -181,7 +174,7 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
     using S = Simd<T, Arch>;
     constexpr int step = kStep<T, Arch>;
     unsigned out = 0;
-    if (s.bvh != nullptr && !walk_together<T>(s, p, mask)) {
+    if (s.bvh != nullptr && !coherent<T>(p, mask, s.bvh->extent)) {
         for (int l = 0; l < kPacketSize; ++l) {
             if (((mask >> l) & 1u) == 0) continue;
             T o[3], d[3], lo, hi, t;
