@@ -53,9 +53,11 @@ public:
 
     void run() {
         out_.nodes.clear();
-        out_.nodes.reserve(prims_.size() / 4 + 1);
         out_.leaves = 0, out_.depth = 0;
         node(bounds(0, std::uint32_t(prims_.size())), 1);
+        // The node count is known only now (about one per 40 spheres with 16-sphere leaves):
+        // a reservation up front would have to assume the worst, n/4 nodes, 64 bytes a sphere.
+        out_.nodes.shrink_to_fit();
     }
 
 private:

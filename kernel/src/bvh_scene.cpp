@@ -37,13 +37,12 @@ float centre(float lo, float hi) noexcept {
 double most(double a, double b) noexcept { return b > a ? b : a; }
 }  // namespace
 
-std::vector<std::uint32_t> build_scene_bvh(const Scene::Impl& scene,
-                                           const std::vector<std::uint32_t>& sphere_ids, int leaf_max, Bvh& out) {
-    const std::size_t n = sphere_ids.size();
+std::vector<std::uint32_t> build_scene_bvh(const std::vector<SphereDesc>& spheres, int leaf_max, Bvh& out) {
+    const std::size_t n = spheres.size();
     std::vector<BvhPrim> prims(n);
     out.extent = 0, out.min_radius = INFINITY;
     for (std::size_t k = 0; k < n; ++k) {
-        const SphereDesc& s = scene.sphere(sphere_ids[k]);
+        const SphereDesc& s = spheres[k];
         const double c[3] = {s.center.x, s.center.y, s.center.z};
         // The float sphere's values, exactly, in double: float queries test those.
         const double rf = double(float(s.radius)), r = most(s.radius, rf);
@@ -63,9 +62,9 @@ std::vector<std::uint32_t> build_scene_bvh(const Scene::Impl& scene,
     // c ± r rounds to double before `below`/`above`; the per-ray pad's 8·u_float·M term
     // (bvh_traverse.hpp) is far larger than that.
     build_bvh(prims, std::min(leaf_max, 16), out);
-    std::vector<std::uint32_t> ids(n);
-    for (std::size_t k = 0; k < n; ++k) ids[k] = sphere_ids[prims[k].index];
-    return ids;
+    std::vector<std::uint32_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = prims[k].index;
+    return order;
 }
 
 }  // namespace lanecast::detail

@@ -14,7 +14,7 @@ SphereDesc Scene::sphere(int id) const { return impl_->sphere(std::size_t(id)); 
 PlaneDesc Scene::plane(int id) const { return impl_->plane(std::size_t(id)); }
 Color Scene::color(int id) const {
     const auto i = std::size_t(id);
-    return impl_->is_sphere(i) ? impl_->sphere(i).color : impl_->plane(i).color;
+    return impl_->palette[i + 1];
 }
 Color Scene::background() const noexcept { return impl_->background; }
 double Scene::epsilon() const noexcept { return impl_->epsilon; }
@@ -53,7 +53,7 @@ std::size_t soa_bytes(const detail::SoaArrays<T>& a) noexcept {
 
 std::size_t Scene::memory_bytes() const noexcept {
     const Impl& m = *impl_;
-    return sizeof(Impl) + bytes(m.bvh.nodes) + bytes(m.slot) + bytes(m.sphere_desc) + bytes(m.plane_desc) + bytes(m.palette) + bytes(m.palette8) + soa_bytes(m.f32) + soa_bytes(m.f64);
+    return sizeof(Impl) + bytes(m.bvh.nodes) + bytes(m.slot) + bytes(m.plane_desc) + bytes(m.palette) + bytes(m.palette8) + soa_bytes(m.f32) + soa_bytes(m.f64);
 }
 
 namespace {
@@ -74,14 +74,14 @@ void fill_geometry(const Scene::Impl& m, const Packet& p, const HitPacket<T>& h,
         const T t = h.t[l];
         g.px[l] = p.ox[l] + t * dx, g.py[l] = p.oy[l] + t * dy, g.pz[l] = p.oz[l] + t * dz;
         if (m.is_sphere(std::size_t(id))) {
-            const SphereDesc& s = m.sphere(std::size_t(id));
+            const SphereDesc s = m.sphere(std::size_t(id));
             const T inv_r = T(1) / T(s.radius);
             g.nx[l] = (g.px[l] - T(s.center.x)) * inv_r;
             g.ny[l] = (g.py[l] - T(s.center.y)) * inv_r;
             g.nz[l] = (g.pz[l] - T(s.center.z)) * inv_r;
         } else {
-            const PlaneDesc& p = m.plane(std::size_t(id));
-            g.nx[l] = T(p.normal.x), g.ny[l] = T(p.normal.y), g.nz[l] = T(p.normal.z);
+            const PlaneDesc& pl = m.plane(std::size_t(id));
+            g.nx[l] = T(pl.normal.x), g.ny[l] = T(pl.normal.y), g.nz[l] = T(pl.normal.z);
         }
     }
 }

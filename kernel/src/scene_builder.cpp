@@ -96,19 +96,20 @@ Problem check(std::size_t id, const PlaneDesc& p, bool want_float) {
 // BVH leaf reads whole vectors of up to 16 spheres from its first (traverse.hpp, bvh_traverse.hpp).
 constexpr std::size_t kSpherePad = 17;
 
-// The SoA arrays of one precision; spheres in the order `spheres` lists their ids (id order,
-// or the BVH's leaf order), planes in id order.
+// The SoA arrays of one precision: sphere k is spheres[order[k]] (id order, or the BVH's
+// leaf order), with id ids[order[k]]; planes in id order.
 template <class T>
-void fill(detail::SoaArrays<T>& a, const Scene::Impl& m,
-          const std::vector<std::uint32_t>& spheres, const std::vector<std::uint32_t>& planes, T epsilon) {
+void fill(detail::SoaArrays<T>& a, const Scene::Impl& m, const std::vector<SphereDesc>& spheres,
+          const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& ids,
+          const std::vector<std::uint32_t>& planes, T epsilon) {
     const T inf = std::numeric_limits<T>::infinity();
-    for (auto* v : {&a.cx, &a.cy, &a.cz, &a.r, &a.r2, &a.sid}) v->reserve(spheres.size() + kSpherePad);
+    for (auto* v : {&a.cx, &a.cy, &a.cz, &a.r, &a.r2, &a.sid}) v->reserve(order.size() + kSpherePad);
     for (auto* v : {&a.px, &a.py, &a.pz, &a.nx, &a.ny, &a.nz, &a.pid}) v->reserve(planes.size() + 1);
-    for (const std::uint32_t id : spheres) {
-        const SphereDesc& sd = m.sphere(id);
+    for (const std::uint32_t k : order) {
+        const SphereDesc& sd = spheres[k];
         const T r = T(sd.radius);
         a.cx.push_back(T(sd.center.x)), a.cy.push_back(T(sd.center.y)), a.cz.push_back(T(sd.center.z));
-        a.r.push_back(r), a.r2.push_back(r * r), a.sid.push_back(detail::encode_id<T>(id));
+        a.r.push_back(r), a.r2.push_back(r * r), a.sid.push_back(detail::encode_id<T>(ids[k]));
     }
     for (const std::uint32_t id : planes) {
         const PlaneDesc& pd = m.plane(id);
@@ -126,7 +127,7 @@ void fill(detail::SoaArrays<T>& a, const Scene::Impl& m,
         a.px.push_back(0), a.py.push_back(0), a.pz.push_back(0), a.nx.push_back(0), a.ny.push_back(0), a.nz.push_back(0);
         a.pid.push_back(detail::encode_id<T>(-1));
     }
-    a.view = {{a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), spheres.size()},
+    a.view = {{a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), order.size()},
               {a.px.data(), a.py.data(), a.pz.data(), a.nx.data(), a.ny.data(), a.nz.data(), a.pid.data(), planes.size()},
               epsilon};
 }
@@ -154,7 +155,6 @@ Expected<Scene> SceneBuilder::build(Precisions p) const try {
     }
     auto impl = std::make_shared<Scene::Impl>();
     impl->slot = slot_;
-    impl->sphere_desc = spheres_;
     impl->plane_desc = planes_;
     for (PlaneDesc& plane : impl->plane_desc) {
         // Scale by the largest component first so that |n|² cannot overflow or underflow.
@@ -163,12 +163,12 @@ Expected<Scene> SceneBuilder::build(Precisions p) const try {
         const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
         plane.normal = {n.x / len, n.y / len, n.z / len};
     }
-    impl->spheres = impl->sphere_desc.size(), impl->planes = impl->plane_desc.size();
+    impl->spheres = spheres_.size(), impl->planes = impl->plane_desc.size();
     impl->background = background_;
     impl->palette.reserve(impl->size() + 1);
     impl->palette.push_back(background_);
-    for (std::size_t id = 0; id < impl->size(); ++id)
-        impl->palette.push_back(impl->is_sphere(id) ? impl->sphere(id).color : impl->plane(id).color);
+    for (const std::uint32_t k : slot_)
+        impl->palette.push_back((k & 0x80000000u) == 0 ? spheres_[k].color : planes_[k & 0x7FFFFFFFu].color);
     impl->palette8 = detail::display_palette(impl->palette, 1.0, ToneMap::max_to_one);
     impl->epsilon = epsilon_;
     impl->quadratic = quadratic_;
@@ -178,16 +178,25 @@ Expected<Scene> SceneBuilder::build(Precisions p) const try {
     impl->variant = (impl->spheres ? detail::kSpheres : 0u) | (impl->planes ? detail::kPlanes : 0u) |
                     (quadratic_ == Quadratic::textbook ? detail::kTextbook : 0u);
     impl->kernels = detail::kernels_for_isa(impl->isa);
-    std::vector<std::uint32_t> spheres, planes;
-    spheres.reserve(impl->spheres), planes.reserve(impl->planes);
-    for (std::size_t id = 0; id < impl->size(); ++id) (impl->is_sphere(id) ? spheres : planes).push_back(std::uint32_t(id));
-    const bool bvh = accel_ == Accel::bvh || (accel_ == Accel::automatic && impl->spheres >= detail::kBvhCrossover);
-    if (bvh && !spheres.empty()) {
-        spheres = detail::build_scene_bvh(*impl, spheres, impl->kernels.f32.lanes, impl->bvh);
-        impl->accel = Accel::bvh;
+    // ids[k]: the object id of spheres_[k]; planes: their ids in id order.
+    std::vector<std::uint32_t> ids(impl->spheres), planes;
+    planes.reserve(impl->planes);
+    for (std::size_t id = 0; id < impl->size(); ++id) {
+        const std::uint32_t k = slot_[id];
+        if ((k & 0x80000000u) == 0) ids[k] = std::uint32_t(id); else planes.push_back(std::uint32_t(id));
     }
-    if (impl->has_float) fill(impl->f32, *impl, spheres, planes, float(epsilon_));
-    if (impl->has_double) fill(impl->f64, *impl, spheres, planes, epsilon_);
+    std::vector<std::uint32_t> order;
+    const bool bvh = accel_ == Accel::bvh || (accel_ == Accel::automatic && impl->spheres >= detail::kBvhCrossover);
+    if (bvh && !spheres_.empty()) {
+        order = detail::build_scene_bvh(spheres_, impl->kernels.f32.lanes, impl->bvh);
+        impl->accel = Accel::bvh;
+    } else {
+        order.resize(impl->spheres);
+        for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(k);
+    }
+    for (std::size_t pos = 0; pos < order.size(); ++pos) impl->slot[ids[order[pos]]] = std::uint32_t(pos);
+    if (impl->has_float) fill(impl->f32, *impl, spheres_, order, ids, planes, float(epsilon_));
+    if (impl->has_double) fill(impl->f64, *impl, spheres_, order, ids, planes, epsilon_);
     if (impl->accel == Accel::bvh) impl->f32.view.bvh = impl->f64.view.bvh = &impl->bvh;
     return Scene(std::move(impl));
 } catch (const std::bad_alloc&) {

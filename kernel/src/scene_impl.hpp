@@ -23,13 +23,23 @@ struct SoaArrays {
 
 struct Scene::Impl {
     /// Object id → kind and index, 4 bytes per object: bit 31 set = plane, the low bits index
-    /// sphere_desc or plane_desc (each kind in id order).
+    /// plane_desc (planes in id order) or, for a sphere, its position in the SoA arrays (id
+    /// order, or the BVH's leaf order).
     std::vector<std::uint32_t> slot;
-    std::vector<SphereDesc> sphere_desc;
     std::vector<PlaneDesc> plane_desc;  ///< normals normalized
     [[nodiscard]] std::size_t size() const noexcept { return slot.size(); }
     [[nodiscard]] bool is_sphere(std::size_t id) const noexcept { return (slot[id] >> 31) == 0; }
-    [[nodiscard]] const SphereDesc& sphere(std::size_t id) const noexcept { return sphere_desc[slot[id] & 0x7FFFFFFFu]; }
+    /// Sphere `id` as stored: no separate copy of the descriptions is kept (it would be 56 of a
+    /// float-only scene's bytes per sphere), so the geometry is read back from the double SoA
+    /// arrays, which hold it exactly, or, in a float-only scene, from the float ones.
+    [[nodiscard]] SphereDesc sphere(std::size_t id) const noexcept {
+        const std::size_t k = slot[id];
+        SphereDesc s;
+        if (has_double) s.center = {f64.cx[k], f64.cy[k], f64.cz[k]}, s.radius = f64.r[k];
+        else s.center = {f32.cx[k], f32.cy[k], f32.cz[k]}, s.radius = f32.r[k];
+        s.color = palette[id + 1];
+        return s;
+    }
     [[nodiscard]] const PlaneDesc& plane(std::size_t id) const noexcept { return plane_desc[slot[id] & 0x7FFFFFFFu]; }
     std::vector<Color> palette;   ///< [0] background, [id + 1] object id's colour
     /// The palette's display bytes for gamma 1 and max-to-one (4 per entry, the 4th padding):

@@ -27,7 +27,7 @@ Color id_color(int id) {
 Color normal_color(const Scene::Impl& m, const ViewPlane& vp, const Camera& cam, int r, int c, int id, double t) {
     double nx, ny, nz;
     if (m.is_sphere(std::size_t(id))) {
-        const SphereDesc& s = m.sphere(std::size_t(id));
+        const SphereDesc s = m.sphere(std::size_t(id));
         // The hit point o + t d of the pixel's ray (orthographic: d = (0, 0, −1)).
         Ray<double> ray{vp.pixel_size * (c - 0.5 * vp.hres + 0.5), vp.pixel_size * (r - 0.5 * vp.vres + 0.5), vp.zw, 0, 0, -1};
         if (cam.projection == Projection::pinhole) ray = pinhole_ray<double>(cam.pinhole, vp, r, c);

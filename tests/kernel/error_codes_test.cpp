@@ -167,7 +167,9 @@ TEST(ErrorCodes, ReserveBeyondMemoryIsAHintNotTaken) {
     EXPECT_NO_THROW(b.reserve(std::numeric_limits<std::size_t>::max()));  // beyond max_size: length_error inside
     // 2^50 objects: bad_alloc inside. ASan aborts on a request beyond its allocator's maximum
     // instead of throwing, so that half runs only unsanitized.
-    if (!kSanitized) EXPECT_NO_THROW(b.reserve(std::size_t(1) << 50));
+    if (!kSanitized) {
+        EXPECT_NO_THROW(b.reserve(std::size_t(1) << 50));
+    }
     const auto scene = b.add(SphereDesc{{0, 0, 0}, 1}).build();
     ASSERT_TRUE(scene) << scene.error();
     EXPECT_EQ(scene->size(), 1u);

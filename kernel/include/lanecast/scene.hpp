@@ -166,7 +166,7 @@ public:
 
     /// The acceleration structure actually built (`none` or `bvh`, never `automatic`).
     [[nodiscard]] Accel accel() const noexcept;
-    /// Bytes held by the scene (SoA arrays, descriptions, palette, BVH).
+    /// Bytes held by the scene (SoA arrays, plane descriptions, palette, id map, BVH).
     [[nodiscard]] std::size_t memory_bytes() const noexcept;
 
     struct Impl;  ///< SoA storage and dispatch table (kernel/src)
