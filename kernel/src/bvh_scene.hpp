@@ -11,7 +11,8 @@ namespace lanecast::detail {
 
 /// Scenes with at least this many spheres get a BVH under Accel::automatic: below it the
 /// brute-force loop is faster (measured: crossover/<n>/... in lanecast_bench, README
-/// "Performance": packets of pinhole rays break even at 512 spheres, incoherent streams near 1000).
+/// "General rays at scale": packets of pinhole rays break even near 128 spheres, incoherent
+/// streams at 512–1000).
 inline constexpr std::size_t kBvhCrossover = 768;
 
 /// Builds `out` over `spheres` (the builder's descriptions, id order) with leaves of at most

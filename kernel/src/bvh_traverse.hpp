@@ -169,9 +169,10 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
                     alignas(64) std::int32_t ids[W];
                     xsimd::select(ok, t, S::inf()).store_aligned(ts);
                     store_ids<T, Arch>(B::load_unaligned(sp.id + i), ids);
-                    for (int l = 0; l < W; ++l)
-                        if (ts[l] < best_t || (ts[l] == best_t && ids[l] < best_id))
-                            best_t = ts[l], best_id = ids[l];
+                    for (unsigned bits = S::bits(ok); bits != 0; bits &= bits - 1) {  // candidate lanes only
+                        const int l = __builtin_ctz(bits);
+                        if (ts[l] < best_t || (ts[l] == best_t && ids[l] < best_id)) best_t = ts[l], best_id = ids[l];
+                    }
                     best_box = float_up(double(best_t) * br.to_box);
                 }
             }

@@ -103,6 +103,8 @@ public:
     [[nodiscard]] std::size_t plane_count() const noexcept;
     [[nodiscard]] bool is_sphere(int id) const noexcept;
     /// Precondition for the accessors: 0 <= id < size() and the object has that kind.
+    /// A sphere as stored: its description exactly, except in a float-only scene, which keeps
+    /// (and answers with) the centre and radius rounded to float.
     [[nodiscard]] SphereDesc sphere(int id) const;
     [[nodiscard]] PlaneDesc plane(int id) const;  ///< normal returned normalized
     [[nodiscard]] Color color(int id) const;
