@@ -27,6 +27,7 @@ add_library(lanecast_kernel
   src/bvh_build.cpp
   src/bvh_scene.cpp
   src/bins.cpp
+  src/ortho_order.cpp
   src/ortho_render.cpp
   src/camera.cpp
   src/pinhole_packets.cpp

@@ -2,9 +2,13 @@
 // Per-view binning of spheres into screen tiles for orthographic renders (docs/design.md §10).
 // A sphere can only be hit by rays whose origins fall inside its projected disk, so each
 // sphere is listed in the tiles its disk's bounding box touches (plus a margin that covers
-// rounding). Spheres are first ordered front to back by a radix sort of their lower bounds,
-// then distributed by a counting sort (count, prefix sum, fill), which keeps that order: every
-// tile's list comes out front to back, and is written straight into the tile's own SoA run.
+// rounding). Spheres are read in the scene's cached front-to-back order (ortho_order.hpp)
+// and distributed by counting sorts (count, prefix sum, fill), which keep that order: first
+// into tile rows (few cursors, cheap), then — inside the parallel render loop, by the thread
+// that renders the row, while its spheres are in cache — into the row's tiles, each tile's
+// list written straight into its own SoA run. The per-sphere pass runs on the render's
+// threads, each over a contiguous chunk of the order with its own counts; a row's list is the
+// chunks' runs in chunk order, i.e. the order itself, whatever the number of threads.
 #include "aligned_vector.hpp"
 
 #include <cstdint>
@@ -28,7 +32,7 @@ struct TileRect {
     std::int32_t row0, row1;
 };
 
-/// Every tile's spheres, concatenated: tile k owns entries [start[k], start[k + 1]).
+/// Tiles' spheres, concatenated: tile k owns entries [start[k], start[k + 1]).
 template <class T>
 struct TiledSpheres {
     std::vector<std::uint32_t> start;
@@ -36,23 +40,48 @@ struct TiledSpheres {
     std::vector<std::int32_t> row0, row1;
 };
 
-/// Per-sphere inputs of the binning, all of length n.
+/// The view and the scene's sphere arrays (all of length n), nearly front to back (OrthoOrder).
 template <class T>
 struct BinInput {
-    const T *cx, *cy, *fz, *r2, *id;
-    const float* key;  ///< a lower bound of any root, rounded down to float (the sort key)
-    const TileRect* rect;
+    const T *cx, *cy, *cz, *r, *r2, *id;
     std::size_t n;
+    double pixel_size, zw;
+    int hres, vres;
+    T epsilon;
 };
 
-/// Reusable buffers of the binning (radix sort, fill cursors).
-struct BinScratch {
-    std::vector<std::uint32_t> order, tmp, bits, fill;
-};
-
-/// Fills `out`; each entry's `lower` is its sort key, so lists are sorted by `lower`.
+/// One sphere as the binning carries it: what the tile kernel reads, and where it reaches.
 template <class T>
-void bin_spheres(const TileGrid& grid, const BinInput<T>& in, BinScratch& scratch, TiledSpheres<T>& out);
+struct BinEntry {
+    T cx, cy, fz, r2, lower, id;  ///< lower: fz − r rounded down to float
+    std::int32_t tx0, tx1, ty0, ty1, row0, row1;
+};
+
+/// The first stage's results and buffers: per position in the order, its entry; per chunk of
+/// the order, its count per tile and per tile row (then its cursor per row); per tile row, the
+/// entries of the spheres that reach it, in order; per tile, where its list starts if all
+/// rows were concatenated (`start`); and the most entries any tile row has.
+template <class T>
+struct BinScratch {
+    std::vector<BinEntry<T>> entry, row_entry;
+    std::vector<std::uint32_t> count, row_count, row_start, start;
+    std::size_t row_max = 0;
+};
+
+/// First stage, using up to `threads` threads: every sphere's tiles, the tiles' counts and the
+/// tile rows' lists of spheres.
+template <class T>
+void bin_rows(const TileGrid& grid, const BinInput<T>& in, int threads, BinScratch<T>& scratch);
+
+/// Second stage, for tile row `ty` (rows may be filled concurrently, into different `out`):
+/// the row's tiles tx = 0..nx−1 as tiles 0..nx−1 of `out`, whose `start` must hold nx + 1
+/// entries and its arrays at least scratch.row_max (reused from row to row, so a row's spheres
+/// are still in cache when the tile kernel reads them). Each entry's `lower` is the minimum, over it and the
+/// entries after it in its tile, of fz − r rounded down to float: lists are sorted by `lower`,
+/// and no root of an entry or of any later one lies below it (what the tile kernel's early
+/// exit needs). The lists do not depend on the number of threads.
+template <class T>
+void fill_row(const TileGrid& grid, const BinScratch<T>& scratch, int ty, TiledSpheres<T>& out) noexcept;
 
 /// The largest float <= x (x finite).
 [[nodiscard]] float float_below(double x) noexcept;

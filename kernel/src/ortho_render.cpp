@@ -5,6 +5,8 @@
 #include "bins.hpp"
 #include "ortho_render.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,66 +15,30 @@ namespace lanecast::detail {
 
 namespace {
 
-// Everything a binned render derives from the view, kept per thread between renders so that
-// a steady stream of renders allocates (and zero-fills) nothing.
+// Everything a render derives from the view, kept per thread between renders so that a steady
+// stream of renders allocates (and zero-fills) nothing.
 template <class T>
 struct ViewWork {
     AlignedVector<T> xs, ys;     ///< eq. 3.10 origins per column / row, padded to whole tiles
-    AlignedVector<T> fz, lower;  ///< per sphere: zw − cz and fz − r
-    std::vector<float> key;      ///< per sphere: lower rounded down to float (binning's sort key)
-    std::vector<TileRect> rects;
-    BinScratch scratch;
-    TiledSpheres<T> tiled;
+    AlignedVector<T> fz, lower;  ///< unbinned only, per sphere: zw − cz and fz − r
+    BinScratch<T> scratch;
+    std::vector<TiledSpheres<T>> rows;  ///< per thread of the render: the tile row it is on
 };
 
 template <class T>
-void view_rays(ViewWork<T>& v, const SoaArrays<T>& a, const ViewPlane& vp, int cols, int rows) {
-    const T s = T(vp.pixel_size), zw = T(vp.zw);
+void view_rays(ViewWork<T>& v, const ViewPlane& vp, int cols, int rows) {
+    const T s = T(vp.pixel_size);
     v.xs.resize(std::size_t(cols)), v.ys.resize(std::size_t(rows));
     for (int c = 0; c < cols; ++c) v.xs[std::size_t(c)] = s * T(double(c) - 0.5 * vp.hres + 0.5);
     for (int r = 0; r < rows; ++r) v.ys[std::size_t(r)] = s * T(double(r) - 0.5 * vp.vres + 0.5);
-    const std::size_t n = a.view.spheres.n;
-    v.fz.resize(n), v.lower.resize(n);
-    for (std::size_t i = 0; i < n; ++i) v.fz[i] = zw - a.cz[i], v.lower[i] = v.fz[i] - a.r[i];
-}
-
-// The tiles holding the pixel centres that can hit each sphere: |x − cx| and
-// |y − cy| within r plus a slack that covers the rounding, in T, of the origins (2u|x|), of
-// the centre and of the offsets (2u(|x| + |c|)) and of Δ (a few u·r²) — 32u of the extent is
-// generous. Outside it fx² + fy² > r² in rounded arithmetic too, so Δ < 0 and the unbinned
-// kernel misses. Spheres entirely behind the view plane (fz + r <= epsilon) get no rectangle.
-// floor and ceil of x clamped to [−1, n]: plain integer conversions (the baseline x86-64 build
-// has no roundsd, and libm calls per sphere cost more than the rest of the binning).
-int floor_in(double x, int n) noexcept {
-    x = std::clamp(x, -1.0, double(n));
-    const int i = int(x);
-    return double(i) > x ? i - 1 : i;
-}
-int ceil_in(double x, int n) noexcept {
-    x = std::clamp(x, -1.0, double(n));
-    const int i = int(x);
-    return double(i) < x ? i + 1 : i;
 }
 
 template <class T>
-void disk_rects(ViewWork<T>& v, const SoaArrays<T>& a, const ViewPlane& vp, T eps) {
+void view_spheres(ViewWork<T>& v, const SoaArrays<T>& a, const ViewPlane& vp) {
+    const T zw = T(vp.zw);
     const std::size_t n = a.view.spheres.n;
-    const double s = vp.pixel_size, inv_s = 1 / s, u = std::numeric_limits<T>::epsilon();
-    const double window = s * (vp.hres + vp.vres), hc = 0.5 * vp.hres - 0.5, vc = 0.5 * vp.vres - 0.5;
-    v.rects.resize(n), v.key.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double cx = a.cx[i], cy = a.cy[i], r = a.r[i];
-        const double reach = r + 32 * u * (std::fabs(cx) + std::fabs(cy) + r + window);
-        // Pixel c's centre is at s(c − n/2 + 0.5): solve for c, clamp to the image.
-        const int c0 = std::max(ceil_in((cx - reach) * inv_s + hc, vp.hres), 0);
-        const int c1 = std::min(floor_in((cx + reach) * inv_s + hc, vp.hres), vp.hres - 1);
-        const int r0 = std::max(ceil_in((cy - reach) * inv_s + vc, vp.vres), 0);
-        const int r1 = std::min(floor_in((cy + reach) * inv_s + vc, vp.vres), vp.vres - 1);
-        const bool visible = v.fz[i] + a.r[i] > eps && c0 <= c1 && r0 <= r1;  // else behind the plane or outside
-        v.rects[i] = visible ? TileRect{c0 / kTileCols, c1 / kTileCols, r0 / kTileRows, r1 / kTileRows, r0, r1}
-                             : TileRect{0, -1, 0, -1, 0, -1};
-        v.key[i] = float_below(double(v.lower[i]));
-    }
+    v.fz.resize(n), v.lower.resize(n);
+    for (std::size_t i = 0; i < n; ++i) v.fz[i] = zw - a.cz[i], v.lower[i] = v.fz[i] - a.r[i];
 }
 
 template <class T>
@@ -84,12 +50,21 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
     const SoaArrays<T>& a = m.soa<T>();
     const KernelsFor<T>& k = m.kernels_for<T>();
     const TileGrid g{(vp.hres + kTileCols - 1) / kTileCols, (vp.vres + kTileRows - 1) / kTileRows};
-    view_rays(v, a, vp, g.nx * kTileCols, g.ny * kTileRows);
-    TiledSpheres<T>& tiled = v.tiled;
+    view_rays(v, vp, g.nx * kTileCols, g.ny * kTileRows);
+    const std::size_t n = a.view.spheres.n;
     if (binning) {
-        disk_rects(v, a, vp, a.view.epsilon);
-        bin_spheres(g, BinInput<T>{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), a.sid.data(), v.key.data(),
-                                   v.rects.data(), v.rects.size()}, v.scratch, tiled);
+        const FrontToBack<T>& f = m.ortho_order.get(a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), n);
+        bin_rows(g, BinInput<T>{f.cx.data(), f.cy.data(), f.cz.data(), f.r.data(), f.r2.data(), f.id.data(), n, vp.pixel_size,
+                                vp.zw, vp.hres, vp.vres, a.view.epsilon},
+                 threads, v.scratch);
+        v.rows.resize(std::size_t(threads));
+        for (TiledSpheres<T>& t : v.rows) {
+            t.start.resize(std::size_t(g.nx) + 1);
+            for (auto* a : {&t.cx, &t.cy, &t.fz, &t.r2, &t.lower, &t.id}) a->resize(v.scratch.row_max);
+            t.row0.resize(v.scratch.row_max), t.row1.resize(v.scratch.row_max);
+        }
+    } else {
+        view_spheres(v, a, vp);
     }
     // Work items are whole rows of tiles: a thread's pixels are then whole image rows, and no
     // cache line of the outputs is written by two threads (8-pixel-wide tiles would share them).
@@ -98,18 +73,19 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
         OrthoTile<T> tl{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data(),
                         nullptr, nullptr, a.view.spheres.n, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
                         vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
+        TiledSpheres<T>* const tiled = binning ? &v.rows[std::size_t(omp_get_thread_num())] : nullptr;
 #pragma omp for schedule(dynamic, 1)
         for (int ty = 0; ty < g.ny; ++ty) {
+            if (binning) fill_row(g, v.scratch, ty, *tiled);
             for (int tx = 0; tx < g.nx; ++tx) {
-                const int t = ty * g.nx + tx;
                 tl.c0 = tx * kTileCols, tl.r0 = ty * kTileRows;
                 tl.w = std::min(kTileCols, vp.hres - tl.c0), tl.h = std::min(kTileRows, vp.vres - tl.r0);
                 if (binning) {
-                    const std::size_t e = tiled.start[std::size_t(t)];
-                    tl.cx = tiled.cx.data() + e, tl.cy = tiled.cy.data() + e, tl.fz = tiled.fz.data() + e;
-                    tl.r2 = tiled.r2.data() + e, tl.lower = tiled.lower.data() + e, tl.id = tiled.id.data() + e;
-                    tl.row0 = tiled.row0.data() + e, tl.row1 = tiled.row1.data() + e;
-                    tl.ns = tiled.start[std::size_t(t) + 1] - e;
+                    const std::size_t e = tiled->start[std::size_t(tx)];
+                    tl.cx = tiled->cx.data() + e, tl.cy = tiled->cy.data() + e, tl.fz = tiled->fz.data() + e;
+                    tl.r2 = tiled->r2.data() + e, tl.lower = tiled->lower.data() + e, tl.id = tiled->id.data() + e;
+                    tl.row0 = tiled->row0.data() + e, tl.row1 = tiled->row1.data() + e;
+                    tl.ns = tiled->start[std::size_t(tx) + 1] - e;
                 }
                 k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0](tl);
             }

@@ -53,8 +53,10 @@ constexpr std::size_t kCheckAbove = std::size_t(64) << 20;
 
 // Bytes a render allocates (docs/design.md §17): the Frame (id 4 + t 8 + rgb 12 bytes a pixel)
 // and/or the image (3), plus the workspace of the hit pass — origins per padded column and row,
-// and per sphere its view terms, sort keys, tile rectangle and one tile-list entry. Spheres
-// listed in many tiles need more; that allocation is guarded by the catch alone.
+// per tile its start and its count per thread, and per sphere the scene's front-to-back copy
+// (6 values, kept with the scene), its binning entry and one tile-row entry (6 values and 6
+// ints each). Spheres listed in many rows, and the threads' tile-row buffers, need more; that
+// allocation is guarded by the catch alone.
 struct Need {
     std::size_t output, workspace;
     [[nodiscard]] std::size_t total() const noexcept { return output + workspace; }
@@ -66,7 +68,8 @@ Need bytes_needed(const Scene& scene, const ViewPlane& vp, const RenderOptions& 
     const std::size_t output = (frame ? 24 * px : 0) + (out == RenderOutput::image ? 3 * px : 0);
     const std::size_t sz = opt.precision == Precision::f32 ? 4 : 8;
     const std::size_t cols = (std::size_t(vp.hres) + 7) / 8, rows = (std::size_t(vp.vres) + 15) / 16;
-    const std::size_t workspace = (8 * cols + 16 * rows) * sz + 8 * cols * rows + scene.sphere_count() * (8 * sz + 48);
+    const std::size_t tile = 4 * (std::size_t(thread_count(opt)) + 1);
+    const std::size_t workspace = (8 * cols + 16 * rows) * sz + tile * cols * rows + scene.sphere_count() * (18 * sz + 48);
     return {output, workspace};
 }
 

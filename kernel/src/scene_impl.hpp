@@ -4,6 +4,7 @@
 #include "aligned_vector.hpp"
 #include "bvh.hpp"
 #include "kernel_set.hpp"
+#include "ortho_order.hpp"
 
 #include <lanecast/scene.hpp>
 
@@ -57,6 +58,8 @@ struct Scene::Impl {
     detail::Bvh bvh;
     detail::SoaArrays<float> f32;
     detail::SoaArrays<double> f64;
+    /// Orthographic binning's front-to-back sphere order, built on the first binned render.
+    detail::OrthoOrder ortho_order;
 
     template <class T>
     const detail::SoaArrays<T>& soa() const noexcept {

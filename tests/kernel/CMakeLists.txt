@@ -39,6 +39,7 @@ target_link_libraries(kernel_validation_test PRIVATE lanecast_kernel_test_suppor
 lanecast_add_test(kernel_render_test
   render_support.cpp
   render_binning_test.cpp
+  render_binning_threads_test.cpp
   render_oracle_test.cpp
   render_tracer_oracle_test.cpp
   render_figures_test.cpp
