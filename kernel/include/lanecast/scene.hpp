@@ -168,7 +168,9 @@ public:
 
     /// The acceleration structure actually built (`none` or `bvh`, never `automatic`).
     [[nodiscard]] Accel accel() const noexcept;
-    /// Bytes held by the scene (SoA arrays, plane descriptions, palette, id map, BVH).
+    /// Bytes held by the scene as built (SoA arrays, plane descriptions, palette, id map, BVH).
+    /// Not counted: the copy of the sphere arrays in front-to-back order that the first binned
+    /// orthographic render in a precision adds (6 values per sphere; docs/design.md §10).
     [[nodiscard]] std::size_t memory_bytes() const noexcept;
 
     struct Impl;  ///< SoA storage and dispatch table (kernel/src)
