@@ -60,7 +60,7 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
         v.rows.resize(std::size_t(threads));
         for (TiledSpheres<T>& t : v.rows) {
             t.start.resize(std::size_t(g.nx) + 1);
-            for (auto* a : {&t.cx, &t.cy, &t.fz, &t.r2, &t.lower, &t.id}) a->resize(v.scratch.row_max);
+            for (auto* arr : {&t.cx, &t.cy, &t.fz, &t.r2, &t.lower, &t.id}) arr->resize(v.scratch.row_max);
             t.row0.resize(v.scratch.row_max), t.row1.resize(v.scratch.row_max);
         }
     } else {
