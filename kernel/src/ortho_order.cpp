@@ -31,15 +31,22 @@ void sort_front_to_back(FrontToBack<T>& out, const T* cx, const T* cy, const T* 
 template <class T>
 const FrontToBack<T>& OrthoOrder::get(const T* cx, const T* cy, const T* cz, const T* r, const T* r2, const T* id,
                                       std::size_t n) const {
-    // An allocation failure propagates out of call_once (which then stays to be retried) to
-    // the renderer's bad_alloc handlers; this is never called inside a parallel region.
-    if constexpr (sizeof(T) == sizeof(float)) {
-        std::call_once(once_f32_, [&] { sort_front_to_back(f32_, cx, cy, cz, r, r2, id, n); });
-        return f32_;
-    } else {
-        std::call_once(once_f64_, [&] { sort_front_to_back(f64_, cx, cy, cz, r, r2, id, n); });
-        return f64_;
-    }
+    // Double-checked: the flag is read with acquire, and set with release after the copy is
+    // complete. Not std::call_once: its helper templates, instantiated with this lambda, have
+    // default visibility and would be exported by the shared library. An allocation failure
+    // propagates (the flag stays unset, to be retried) to the renderer's bad_alloc handlers.
+    auto build = [&](std::atomic<bool>& ready, FrontToBack<T>& out) -> const FrontToBack<T>& {
+        if (!ready.load(std::memory_order_acquire)) {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            if (!ready.load(std::memory_order_relaxed)) {
+                sort_front_to_back(out, cx, cy, cz, r, r2, id, n);
+                ready.store(true, std::memory_order_release);
+            }
+        }
+        return out;
+    };
+    if constexpr (sizeof(T) == sizeof(float)) return build(ready_f32_, f32_);
+    else return build(ready_f64_, f64_);
 }
 
 template const FrontToBack<float>& OrthoOrder::get<float>(const float*, const float*, const float*, const float*,

@@ -9,6 +9,7 @@
 #include "aligned_vector.hpp"
 
 #include <cstddef>
+#include <atomic>
 #include <mutex>
 
 namespace lanecast::detail {
@@ -19,7 +20,7 @@ struct FrontToBack {
     AlignedVector<T> cx, cy, cz, r, r2, id;
 };
 
-/// Lazily built, then immutable: safe to read from any number of threads (std::call_once).
+/// Lazily built, then immutable: safe to read from any number of threads (built once, under a lock).
 /// Costs 6 values per sphere in each precision rendered orthographically with binning.
 class OrthoOrder {
 public:
@@ -30,7 +31,8 @@ public:
                                             std::size_t n) const;
 
 private:
-    mutable std::once_flag once_f32_, once_f64_;
+    mutable std::mutex mutex_;
+    mutable std::atomic<bool> ready_f32_{false}, ready_f64_{false};
     mutable FrontToBack<float> f32_;
     mutable FrontToBack<double> f64_;
 };
