@@ -30,10 +30,10 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, bool scene_required) {
 
 Expected<LoadedScene> load_and_build(const SceneOptions& o) {
     auto desc = scenefile::load_scene(o.scene);
-    if (!desc) return Expected<LoadedScene>::failure(desc.error());
+    if (!desc) return Expected<LoadedScene>::failure(desc.code(), desc.error());
     auto scene = scenefile::build_scene(*desc, precisions_for(to_precision(o.precision)),
                                         to_quadratic(o.quadratic), to_isa(o.isa));
-    if (!scene) return Expected<LoadedScene>::failure(scene.error());
+    if (!scene) return Expected<LoadedScene>::failure(scene.code(), scene.error());
     return LoadedScene{std::move(desc).value(), std::move(scene).value()};
 }
 

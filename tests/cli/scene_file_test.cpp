@@ -192,6 +192,7 @@ TEST(SceneFile, BuildErrorsNameTheFileAndTheObject) {
     const auto scene = build_scene(*d);
     ASSERT_FALSE(scene);
     EXPECT_EQ(scene.error().rfind("neg.json: object 1 (sphere): radius", 0), 0u) << scene.error();
+    EXPECT_EQ(scene.code(), lanecast::ErrorCode::invalid_object);  // the builder's code, kept
 
     const auto p = parse_scene(R"({"objects": [
         {"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0], "color": [1, 1, 1]}]})", "zero.json");
@@ -199,6 +200,7 @@ TEST(SceneFile, BuildErrorsNameTheFileAndTheObject) {
     const auto plane = build_scene(*p);
     ASSERT_FALSE(plane);
     EXPECT_EQ(plane.error().rfind("zero.json: object 0 (plane): normal", 0), 0u) << plane.error();
+    EXPECT_EQ(plane.code(), lanecast::ErrorCode::invalid_object);
 }
 
 TEST(SceneFile, FloatOverflowIsRefusedOnlyForFloat) {
@@ -209,6 +211,7 @@ TEST(SceneFile, FloatOverflowIsRefusedOnlyForFloat) {
     const auto f = build_scene(*d, lanecast::Precisions::float_only);
     ASSERT_FALSE(f);
     EXPECT_EQ(f.error().rfind("big.json: ", 0), 0u) << f.error();
+    EXPECT_EQ(f.code(), lanecast::ErrorCode::beyond_float_range);
 }
 
 TEST(SceneFile, MissingFileIsNamed) {

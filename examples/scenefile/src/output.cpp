@@ -9,7 +9,7 @@ namespace lanecast::scenefile {
 Expected<Output> Output::open(const std::string& path) {
     if (path == "-") return Output(std::nullopt, "<stdout>");
     auto file = AtomicFile::create(path);
-    if (!file) return Expected<Output>::failure(file.error());
+    if (!file) return Expected<Output>::failure(file.code(), file.error());
     return Output(std::move(file).value(), path);
 }
 

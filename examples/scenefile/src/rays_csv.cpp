@@ -20,7 +20,7 @@ Expected<std::vector<Ray<double>>> parse_rays_csv(std::string_view text, const s
 
 Expected<std::vector<Ray<double>>> load_rays_csv(const std::string& path) {
     const auto text = read_text_file(path);
-    if (!text) return Expected<std::vector<Ray<double>>>::failure(text.error());
+    if (!text) return Expected<std::vector<Ray<double>>>::failure(text.code(), text.error());
     return parse_rays_csv(*text, input_name(path));
 }
 

@@ -135,7 +135,7 @@ Expected<SceneDescription> parse_scene(std::string_view json_text, const std::st
 
 Expected<SceneDescription> load_scene_file(const std::string& path) {
     const auto text = read_text_file(path);
-    if (!text) return Expected<SceneDescription>::failure(text.error());
+    if (!text) return Expected<SceneDescription>::failure(text.code(), text.error());
     return parse_scene(*text, input_name(path));
 }
 
@@ -143,7 +143,7 @@ Expected<Scene> build_scene(const SceneDescription& desc, Precisions precisions,
                             Isa isa) {
     SceneBuilder builder = desc.builder;
     auto scene = builder.quadratic(quadratic).isa(isa).build(precisions);
-    if (!scene) return Expected<Scene>::failure(desc.origin + ": " + scene.error());
+    if (!scene) return Expected<Scene>::failure(scene.code(), desc.origin + ": " + scene.error());
     return scene;
 }
 
