@@ -25,6 +25,7 @@ add_library(lanecast_kernel
   src/scene_builder.cpp
   src/scene.cpp
   src/bvh_build.cpp
+  src/bvh_morton.cpp
   src/bvh_scene.cpp
   src/bins.cpp
   src/ortho_order.cpp

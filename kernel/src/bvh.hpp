@@ -42,9 +42,10 @@ struct BvhPrim {
     std::uint32_t index;
 };
 
-/// Builds the tree by binned SAH (Wald 2007) over `prims`, 8-wide by repeatedly splitting
+/// Builds the tree over `prims`: ranges of more than 512 spheres split by Morton code
+/// (bvh_morton.hpp), smaller ones by binned SAH (Wald 2007), 8-wide by repeatedly splitting
 /// the child with the largest surface area; leaves hold at most `leaf_max` (<= 255) spheres.
-/// `prims` is partitioned in place: afterwards leaf entry k is sphere prims[k].index.
+/// `prims` is reordered: afterwards leaf entry k is sphere prims[k].index.
 /// Single-threaded.
 void build_bvh(std::vector<BvhPrim>& prims, int leaf_max, Bvh& out);
 

@@ -3,10 +3,13 @@
 // cluster of largest surface area by the best of 16 centroid bins until it has 8 children.
 // Primitives live in one array of records that the splits partition in place, so every pass
 // is sequential; each bin keeps its box and centroid bounds, so a split yields both children's
-// bounds without another pass.
+// bounds without another pass. Above kMortonAbove spheres a cluster is split by Morton code
+// instead (bvh_morton.hpp): no pass per split, and the boxes come up from the children.
 #include "bvh.hpp"
+#include "bvh_morton.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -20,6 +23,10 @@ constexpr int kBins = 16;
 // Beyond this depth clusters are split at their median: the tree depth stays logarithmic
 // whatever the distribution, so the traversal's fixed stack (bvh_traverse.hpp) cannot overflow.
 constexpr int kSahDepth = 32;
+// Larger ranges are split by Morton code. Below this the clusters' records (40 bytes each) fit
+// in L2 and the binned-SAH passes over them are cheap; above it the passes stream from memory
+// and took most of the build (about 50 % of a 10^6-sphere scene build before the Morton levels).
+constexpr std::uint32_t kMortonAbove = 512;
 
 struct Box {
     float lo[3] = {INFINITY, INFINITY, INFINITY};
@@ -54,7 +61,18 @@ public:
     void run() {
         out_.nodes.clear();
         out_.leaves = 0, out_.depth = 0;
-        node(bounds(0, std::uint32_t(prims_.size())), 1);
+        const auto n = std::uint32_t(prims_.size());
+        if (n > kMortonAbove) {
+            codes_ = morton_sort(prims_);
+            const bool split = codes_.front() != codes_.back();
+            if (split) morton(0, n, 1);
+            codes_ = {};
+            if (split) {
+                out_.nodes.shrink_to_fit();
+                return;
+            }
+        }
+        node(bounds(0, n), 1);
         // The node count is known only now (about one per 40 spheres with 16-sphere leaves):
         // a reservation up front would have to assume the worst, n/4 nodes, 64 bytes a sphere.
         out_.nodes.shrink_to_fit();
@@ -132,11 +150,9 @@ private:
         }
         const std::uint32_t self = std::uint32_t(out_.nodes.size());
         out_.nodes.emplace_back();
-        for (int k = 0; k < kBvhWidth; ++k) {
+        empty_slots(out_.nodes[self]);
+        for (int k = 0; k < n; ++k) {
             BvhNode& nd = out_.nodes[self];
-            for (int a = 0; a < 3; ++a) nd.box[a][k] = INFINITY, nd.box[a + 3][k] = -INFINITY;
-            nd.first[k] = 0, nd.count[k] = 0;
-            if (k >= n) continue;
             for (int a = 0; a < 3; ++a) nd.box[a][k] = kids[k].box.lo[a], nd.box[a + 3][k] = kids[k].box.hi[a];
             if (kids[k].size() <= leaf_max_) {
                 nd.first[k] = kids[k].begin, nd.count[k] = std::uint8_t(kids[k].size());
@@ -147,6 +163,64 @@ private:
             }
         }
         return self;
+    }
+
+    // Builds the node for spheres [begin, end) (more than kMortonAbove, not all of one Morton
+    // code) and returns its box: the range is split where the highest bit that differs among its
+    // codes changes, the largest range first, until the node has 8 children. Children of at most
+    // kMortonAbove spheres, or of one code, are built by binned SAH.
+    Box morton(std::uint32_t begin, std::uint32_t end, int depth) {
+        out_.depth = std::max(out_.depth, depth);
+        struct Range {
+            std::uint32_t begin, end;
+            [[nodiscard]] std::uint32_t size() const noexcept { return end - begin; }
+        };
+        auto splittable = [this](const Range& r) { return r.size() > leaf_max_ && codes_[r.begin] != codes_[r.end - 1]; };
+        Range kids[kBvhWidth] = {{begin, end}};
+        int n = 1;
+        while (n < kBvhWidth) {
+            int pick = -1;
+            for (int k = 0; k < n; ++k)
+                if (splittable(kids[k]) && (pick < 0 || kids[k].size() > kids[pick].size())) pick = k;
+            if (pick < 0) break;
+            const Range r = kids[pick];
+            const int bit = 31 - std::countl_zero(codes_[r.begin] ^ codes_[r.end - 1]);
+            const auto mid = std::partition_point(codes_.begin() + r.begin, codes_.begin() + r.end,
+                                                  [bit](std::uint32_t code) { return ((code >> bit) & 1u) == 0; });
+            const auto m = std::uint32_t(mid - codes_.begin());
+            kids[pick] = {r.begin, m}, kids[n++] = {m, r.end};
+        }
+        const std::uint32_t self = std::uint32_t(out_.nodes.size());
+        out_.nodes.emplace_back();
+        empty_slots(out_.nodes[self]);
+        Box box;
+        for (int k = 0; k < n; ++k) {
+            Box kid;
+            std::uint32_t first = 0, count = 0;
+            if (kids[k].size() > kMortonAbove && splittable(kids[k])) {
+                first = std::uint32_t(out_.nodes.size());
+                kid = morton(kids[k].begin, kids[k].end, depth + 1);
+            } else {
+                const Cluster c = bounds(kids[k].begin, kids[k].end);
+                kid = c.box;
+                if (c.size() <= leaf_max_)
+                    first = c.begin, count = c.size(), out_.leaves += 1;
+                else
+                    first = node(c, depth + 1);
+            }
+            BvhNode& nd = out_.nodes[self];
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = kid.lo[a], nd.box[a + 3][k] = kid.hi[a];
+            nd.first[k] = first, nd.count[k] = std::uint8_t(count);
+            box.grow(kid);
+        }
+        return box;
+    }
+
+    static void empty_slots(BvhNode& nd) noexcept {
+        for (int k = 0; k < kBvhWidth; ++k) {
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = INFINITY, nd.box[a + 3][k] = -INFINITY;
+            nd.first[k] = 0, nd.count[k] = 0;
+        }
     }
 
     // How much splitting a cluster is worth, compared as (rank, surface area): clusters too
@@ -160,6 +234,7 @@ private:
     std::uint32_t leaf_max_;
     Bvh& out_;
     std::vector<Prim>& prims_;
+    std::vector<std::uint32_t> codes_;  ///< Morton codes of prims_ in order (large builds only)
 };
 
 }  // namespace
