@@ -62,17 +62,12 @@ public:
         out_.nodes.clear();
         out_.leaves = 0, out_.depth = 0;
         const auto n = std::uint32_t(prims_.size());
-        if (n > kMortonAbove) {
-            codes_ = morton_sort(prims_);
-            const bool split = codes_.front() != codes_.back();
-            if (split) morton(0, n, 1);
-            codes_ = {};
-            if (split) {
-                out_.nodes.shrink_to_fit();
-                return;
-            }
-        }
-        node(bounds(0, n), 1);
+        if (n > kMortonAbove) codes_ = morton_sort(prims_);
+        if (!codes_.empty() && codes_.front() != codes_.back())
+            morton(0, n, 1);
+        else
+            node(bounds(0, n), 1);
+        codes_ = {};
         // The node count is known only now (about one per 40 spheres with 16-sphere leaves):
         // a reservation up front would have to assume the worst, n/4 nodes, 64 bytes a sphere.
         out_.nodes.shrink_to_fit();
