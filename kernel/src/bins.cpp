@@ -8,10 +8,6 @@ namespace lanecast::detail {
 
 namespace {
 
-// Below this many spheres the per-sphere passes stay on the calling thread: waking a second
-// thread costs more than the passes themselves (measured: chapter3-opener's 35 spheres).
-constexpr std::size_t kParallelFrom = 4096;
-
 // floor and ceil of x clamped to [−1, n]: plain integer conversions and min/max, no branches
 // (the baseline x86-64 build has no roundsd, and libm calls per sphere cost more than the rest
 // of the binning).
@@ -64,10 +60,39 @@ float float_below(double x) noexcept {
     return f;
 }
 
+std::size_t tile_starts(const std::vector<std::uint32_t>& count, int chunks, std::size_t nx,
+                        std::vector<std::uint32_t>& start) {
+    const std::size_t tiles = start.size() - 1;
+    std::uint32_t total = 0;
+    std::size_t row_max = 0;
+    for (std::size_t k = 0; k < tiles; ++k) {
+        start[k] = total;
+        for (int c = 0; c < chunks; ++c) total += count[std::size_t(c) * tiles + k];
+        if ((k + 1) % nx == 0) row_max = std::max<std::size_t>(row_max, total - start[k + 1 - nx]);
+    }
+    start[tiles] = total;
+    return row_max;
+}
+
+std::uint32_t row_cursors(std::vector<std::uint32_t>& cursor, int chunks, std::size_t rows,
+                          std::vector<std::uint32_t>& row_start) {
+    std::uint32_t listed = 0;
+    for (std::size_t ty = 0; ty < rows; ++ty) {
+        row_start[ty] = listed;
+        for (int c = 0; c < chunks; ++c) {
+            std::uint32_t& slot = cursor[std::size_t(c) * rows + ty];
+            const std::uint32_t here = slot;
+            slot = listed, listed += here;
+        }
+    }
+    row_start[rows] = listed;
+    return listed;
+}
+
 template <class T>
 void bin_rows(const TileGrid& g, const BinInput<T>& in, int threads, BinScratch<T>& s) {
     const std::size_t tiles = std::size_t(g.nx) * std::size_t(g.ny), rows = std::size_t(g.ny), n = in.n;
-    const int chunks = n >= kParallelFrom ? std::max(threads, 1) : 1;
+    const int chunks = n >= kParallelBinFrom ? std::max(threads, 1) : 1;
     const double ps = in.pixel_size;
     const DiskView w{1 / ps, std::numeric_limits<T>::epsilon(), ps * (in.hres + in.vres), 0.5 * in.hres - 0.5,
                      0.5 * in.vres - 0.5, in.hres, in.vres};
@@ -75,7 +100,7 @@ void bin_rows(const TileGrid& g, const BinInput<T>& in, int threads, BinScratch<
     s.entry.resize(n);
     s.count.assign(std::size_t(chunks) * tiles, 0), s.row_count.assign(std::size_t(chunks) * rows, 0);
     s.row_start.resize(rows + 1), s.start.resize(tiles + 1);
-    auto chunk = [&](int c) { return std::pair{n * std::size_t(c) / std::size_t(chunks), n * std::size_t(c + 1) / std::size_t(chunks)}; };
+    auto chunk = [&](int c) { return chunk_of(n, chunks, c); };
 
     // Pass 1, per chunk: each sphere's view terms and tiles, counted per tile and per row.
 #pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
@@ -93,24 +118,8 @@ void bin_rows(const TileGrid& g, const BinInput<T>& in, int threads, BinScratch<
     }
     // Tiles: entries of every chunk. Rows: chunk 0's spheres, then chunk 1's, ...: the row
     // counts become each chunk's cursor in the row's list.
-    std::uint32_t total = 0;
-    s.row_max = 0;
-    for (std::size_t k = 0; k < tiles; ++k) {
-        s.start[k] = total;
-        for (int c = 0; c < chunks; ++c) total += s.count[std::size_t(c) * tiles + k];
-        if ((k + 1) % std::size_t(g.nx) == 0) s.row_max = std::max<std::size_t>(s.row_max, total - s.start[k + 1 - std::size_t(g.nx)]);
-    }
-    s.start[tiles] = total;
-    std::uint32_t listed = 0;
-    for (std::size_t ty = 0; ty < rows; ++ty) {
-        s.row_start[ty] = listed;
-        for (int c = 0; c < chunks; ++c) {
-            std::uint32_t& count = s.row_count[std::size_t(c) * rows + ty];
-            const std::uint32_t here = count;
-            count = listed, listed += here;
-        }
-    }
-    s.row_start[rows] = listed;
+    s.row_max = tile_starts(s.count, chunks, std::size_t(g.nx), s.start);
+    const std::uint32_t listed = row_cursors(s.row_count, chunks, rows, s.row_start);
     s.row_entry.resize(listed);
 
     // Pass 2, per chunk: each sphere's entry into the lists of its rows (a few sequential

@@ -11,7 +11,9 @@
 // chunks' runs in chunk order, i.e. the order itself, whatever the number of threads.
 #include "aligned_vector.hpp"
 
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace lanecast::detail {
@@ -21,6 +23,10 @@ namespace lanecast::detail {
 /// spheres per vector.
 inline constexpr int kTileCols = 8;
 inline constexpr int kTileRows = 16;
+
+/// Below this many spheres the per-sphere binning passes stay on the calling thread: waking a
+/// second thread costs more than the passes themselves (measured: chapter3-opener's 35 spheres).
+inline constexpr std::size_t kParallelBinFrom = 4096;
 
 struct TileGrid {
     int nx, ny;  ///< tiles across and up
@@ -82,6 +88,22 @@ void bin_rows(const TileGrid& grid, const BinInput<T>& in, int threads, BinScrat
 /// exit needs). The lists do not depend on the number of threads.
 template <class T>
 void fill_row(const TileGrid& grid, const BinScratch<T>& scratch, int ty, TiledSpheres<T>& out) noexcept;
+
+/// Chunk c of n items cut into `chunks` contiguous, nearly equal chunks: [first, end).
+[[nodiscard]] inline std::pair<std::size_t, std::size_t> chunk_of(std::size_t n, int chunks, int c) noexcept {
+    return {n * std::size_t(c) / std::size_t(chunks), n * std::size_t(c + 1) / std::size_t(chunks)};
+}
+
+/// From per-chunk tile counts `count[c·tiles + k]` (tiles = rows of nx): `start[k]` (tiles + 1
+/// entries) = the entries of all tiles before k. Returns the most entries of any tile row.
+std::size_t tile_starts(const std::vector<std::uint32_t>& count, int chunks, std::size_t nx,
+                        std::vector<std::uint32_t>& start);
+
+/// Per-chunk row counts `cursor[c·rows + ty]` become each chunk's first slot in the rows'
+/// concatenated lists, where row ty lists chunk 0's entries, then chunk 1's, ...;
+/// `row_start[ty]` (rows + 1 entries) = where row ty's list begins. Returns the total.
+std::uint32_t row_cursors(std::vector<std::uint32_t>& cursor, int chunks, std::size_t rows,
+                          std::vector<std::uint32_t>& row_start);
 
 /// The largest float <= x (x finite).
 [[nodiscard]] float float_below(double x) noexcept;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <utility>
 
 namespace lanecast::detail {
 
@@ -73,7 +75,7 @@ void depth_order(PinholeWork<T>& w, std::size_t n) {
     constexpr std::uint32_t kBuckets = 4096;
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
     for (std::size_t i = 0; i < n; ++i)
-        if (w.rects[i].tx0 <= w.rects[i].tx1 && std::isfinite(w.key[i])) lo = std::min(lo, w.key[i]), hi = std::max(hi, w.key[i]);
+        if (w.by_id[i].rect.tx0 <= w.by_id[i].rect.tx1 && std::isfinite(w.key[i])) lo = std::min(lo, w.key[i]), hi = std::max(hi, w.key[i]);
     const double scale = hi > lo ? (kBuckets - 1) / (double(hi) - double(lo)) : 0.0;
     auto bucket = [&](float k) -> std::uint32_t {
         if (!std::isfinite(k)) return 0;  // −inf: spheres around the eye come first
@@ -82,7 +84,7 @@ void depth_order(PinholeWork<T>& w, std::size_t n) {
     w.count.assign(kBuckets + 1, 0);
     w.bucket_low.assign(kBuckets, std::numeric_limits<float>::infinity());
     for (std::size_t i = 0; i < n; ++i) {
-        if (w.rects[i].tx0 > w.rects[i].tx1) continue;
+        if (w.by_id[i].rect.tx0 > w.by_id[i].rect.tx1) continue;
         const std::uint32_t b = bucket(w.key[i]);
         ++w.count[b + 1];
         w.bucket_low[b] = std::min(w.bucket_low[b], w.key[i]);
@@ -91,7 +93,7 @@ void depth_order(PinholeWork<T>& w, std::size_t n) {
     w.order.resize(w.count[kBuckets]);
     w.fill.assign(w.count.begin(), w.count.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
-        if (w.rects[i].tx0 > w.rects[i].tx1) continue;
+        if (w.by_id[i].rect.tx0 > w.by_id[i].rect.tx1) continue;
         const std::uint32_t b = bucket(w.key[i]);
         w.order[w.fill[b]++] = std::uint32_t(i);
         w.key[i] = w.bucket_low[b];  // from here on the key is the bucket's bound
@@ -102,57 +104,103 @@ void depth_order(PinholeWork<T>& w, std::size_t n) {
 
 template <class T>
 void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeCamera& cam, const ViewPlane& vp,
-                          const PinholeBasis<T>& b, int nx, int ny, bool binning) {
+                          const PinholeBasis<T>& b, int nx, int ny, bool binning, int threads) {
     const int cols = nx * kPinTileCols, rows = ny * kPinTileRows;
     w.xs.resize(std::size_t(cols)), w.ys.resize(std::size_t(rows));
     for (int c = 0; c < cols; ++c) w.xs[std::size_t(c)] = b.x_of(c);
     for (int r = 0; r < rows; ++r) w.ys[std::size_t(r)] = b.y_of(r);
     const std::size_t n = a.view.spheres.n;  // may include padding that never hits (r² = −inf)
-    w.fx.resize(n), w.fy.resize(n), w.fz.resize(n), w.c.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const T fx = b.ex - a.cx[i], fy = b.ey - a.cy[i], fz = b.ez - a.cz[i];
-        w.fx[i] = fx, w.fy[i] = fy, w.fz[i] = fz;
-        w.c[i] = (fx * fx + fy * fy + fz * fz) - a.r2[i];
+    const int team = n >= kParallelBinFrom ? std::max(threads, 1) : 1;
+    if (!binning) {
+        w.fx.resize(n), w.fy.resize(n), w.fz.resize(n), w.c.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const T fx = b.ex - a.cx[i], fy = b.ey - a.cy[i], fz = b.ez - a.cz[i];
+            w.fx[i] = fx, w.fy[i] = fy, w.fz[i] = fz;
+            w.c[i] = (fx * fx + fy * fy + fz * fz) - a.r2[i];
+        }
+        return;
     }
-    if (!binning) return;
     const Frame3 fr = pinhole_frame(cam);
     const double u = std::numeric_limits<T>::epsilon();
-    w.rects.resize(n), w.key.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    w.by_id.resize(n), w.key.resize(n);
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const std::size_t i = std::size_t(k);
+        const T fx = b.ex - a.cx[i], fy = b.ey - a.cy[i], fz = b.ez - a.cz[i];
         const bool real = a.r2[i] > T(0);  // the padding sphere is never listed
-        const double fx = w.fx[i], fy = w.fy[i], fz = w.fz[i], r = a.r[i];
-        const double len = std::sqrt(fx * fx + fy * fy + fz * fz);
-        w.rects[i] = real ? sphere_rect(fx, fy, fz, len, r, u, fr, cam, vp) : TileRect{0, -1, 0, -1, 0, -1};
+        const double dx = fx, dy = fy, dz = fz, r = a.r[i];
+        const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const TileRect none{0, -1, 0, -1, 0, -1};
+        w.by_id[i] = PinholeEntry<T>{fx, fy, fz, (fx * fx + fy * fy + fz * fz) - a.r2[i], a.r2[i], T(0), a.sid[i],
+                                     real ? sphere_rect(dx, dy, dz, len, r, u, fr, cam, vp) : none};
         w.key[i] = real ? root_floor(len, r, u) : 0.0f;
     }
     depth_order(w, n);
-    PinholeTiled<T>& out = w.tiled;
-    const std::size_t tiles = std::size_t(nx) * std::size_t(ny);
-    auto visit = [&](const TileRect& d, auto&& fn) {
-        for (int ty = d.ty0; ty <= d.ty1; ++ty)
-            for (int tx = d.tx0; tx <= d.tx1; ++tx) fn(std::size_t(ty) * std::size_t(nx) + std::size_t(tx));
-    };
-    out.start.assign(tiles + 1, 0);
-    for (const std::uint32_t i : w.order) visit(w.rects[i], [&](std::size_t k) { ++out.start[k + 1]; });
-    for (std::size_t k = 0; k < tiles; ++k) out.start[k + 1] += out.start[k];
-    const std::size_t total = out.start[tiles];
-    for (auto* v : {&out.fx, &out.fy, &out.fz, &out.c, &out.r2, &out.lower, &out.id}) v->resize(total);
-    out.row0.resize(total), out.row1.resize(total);
-    w.fill.assign(out.start.begin(), out.start.end() - 1);
-    for (std::size_t j = 0; j < w.order.size(); ++j) {
-        const std::uint32_t i = w.order[j];
-        visit(w.rects[i], [&](std::size_t k) {
-            const std::uint32_t e = w.fill[k]++;
-            out.fx[e] = w.fx[i], out.fy[e] = w.fy[i], out.fz[e] = w.fz[i], out.c[e] = w.c[i], out.r2[e] = a.r2[i];
-            out.lower[e] = T(w.key[i]);
-            out.id[e] = a.sid[i], out.row0[e] = w.rects[i].row0, out.row1[e] = w.rects[i].row1;
-        });
+    // The tile rows' lists, by counting sorts that keep the depth order (bins.hpp's scheme):
+    // each chunk of the order gathers its entries (one scattered read per sphere) and counts
+    // them per tile and per tile row, then sends them to their rows' lists (a few sequential
+    // streams). A list holds chunk 0's entries, then chunk 1's, ...: the depth order itself.
+    const std::size_t tiles = std::size_t(nx) * std::size_t(ny), rows_n = std::size_t(ny), listed = w.order.size();
+    const int chunks = listed >= kParallelBinFrom ? team : 1;
+    auto chunk = [&](int c) { return chunk_of(listed, chunks, c); };
+    w.entry.resize(listed);
+    w.tile_count.assign(std::size_t(chunks) * tiles, 0), w.row_cursor.assign(std::size_t(chunks) * rows_n, 0);
+#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
+    for (int c = 0; c < chunks; ++c) {
+        std::uint32_t* const tally = w.tile_count.data() + std::size_t(c) * tiles;
+        std::uint32_t* const row_tally = w.row_cursor.data() + std::size_t(c) * rows_n;
+        for (auto [j, end] = chunk(c); j < end; ++j) {
+            const std::uint32_t i = w.order[j];
+            PinholeEntry<T>& e = w.entry[j];
+            e = w.by_id[i], e.lower = T(w.key[i]);
+            for (int ty = e.rect.ty0; ty <= e.rect.ty1; ++ty) {
+                ++row_tally[ty];
+                for (int tx = e.rect.tx0; tx <= e.rect.tx1; ++tx) ++tally[std::size_t(ty) * std::size_t(nx) + std::size_t(tx)];
+            }
+        }
+    }
+    w.tile_start.resize(tiles + 1), w.row_start.resize(rows_n + 1);
+    const std::size_t row_max = tile_starts(w.tile_count, chunks, std::size_t(nx), w.tile_start);
+    const std::uint32_t in_rows = row_cursors(w.row_cursor, chunks, rows_n, w.row_start);
+    w.row_entry.resize(in_rows);
+#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
+    for (int c = 0; c < chunks; ++c) {
+        std::uint32_t* const next = w.row_cursor.data() + std::size_t(c) * rows_n;
+        for (auto [j, end] = chunk(c); j < end; ++j)
+            for (int ty = w.entry[j].rect.ty0; ty <= w.entry[j].rect.ty1; ++ty) w.row_entry[next[ty]++] = w.entry[j];
+    }
+    // The render threads' row buffers, allocated here: nothing allocates inside the render loop.
+    w.rows.resize(std::size_t(std::max(threads, 1)));
+    for (PinholeTiled<T>& t : w.rows) {
+        t.start.resize(std::size_t(nx) + 1);
+        for (auto* v : {&t.fx, &t.fy, &t.fz, &t.c, &t.r2, &t.lower, &t.id}) v->resize(row_max);
+        t.row0.resize(row_max), t.row1.resize(row_max);
     }
 }
 
+template <class T>
+void fill_pinhole_row(const PinholeWork<T>& w, int nx, int ty, PinholeTiled<T>& out) noexcept {
+    const std::size_t k0 = std::size_t(ty) * std::size_t(nx);
+    std::uint32_t* const fill = out.start.data();  // cursors first, then each tile's end = the next one's start
+    for (std::size_t tx = 0; tx < std::size_t(nx); ++tx) fill[tx] = w.tile_start[k0 + tx] - w.tile_start[k0];
+    for (std::uint32_t j = w.row_start[std::size_t(ty)]; j < w.row_start[std::size_t(ty) + 1]; ++j) {
+        const PinholeEntry<T>& d = w.row_entry[j];
+        for (int tx = d.rect.tx0; tx <= d.rect.tx1; ++tx) {
+            const std::uint32_t e = fill[tx]++;
+            out.fx[e] = d.fx, out.fy[e] = d.fy, out.fz[e] = d.fz, out.c[e] = d.c, out.r2[e] = d.r2;
+            out.lower[e] = d.lower, out.id[e] = d.id, out.row0[e] = d.rect.row0, out.row1[e] = d.rect.row1;
+        }
+    }
+    for (std::size_t tx = std::size_t(nx); tx-- > 0;) out.start[tx + 1] = out.start[tx];
+    out.start[0] = 0;
+}
+
 template void prepare_pinhole_view<float>(PinholeWork<float>&, const SoaArrays<float>&, const PinholeCamera&,
-                                          const ViewPlane&, const PinholeBasis<float>&, int, int, bool);
+                                          const ViewPlane&, const PinholeBasis<float>&, int, int, bool, int);
 template void prepare_pinhole_view<double>(PinholeWork<double>&, const SoaArrays<double>&, const PinholeCamera&,
-                                           const ViewPlane&, const PinholeBasis<double>&, int, int, bool);
+                                           const ViewPlane&, const PinholeBasis<double>&, int, int, bool, int);
+template void fill_pinhole_row<float>(const PinholeWork<float>&, int, int, PinholeTiled<float>&) noexcept;
+template void fill_pinhole_row<double>(const PinholeWork<double>&, int, int, PinholeTiled<double>&) noexcept;
 
 }  // namespace lanecast::detail

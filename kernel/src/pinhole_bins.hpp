@@ -13,7 +13,8 @@
 
 namespace lanecast::detail {
 
-/// Every tile's spheres, concatenated: tile k owns entries [start[k], start[k + 1]).
+/// Tiles' spheres, concatenated: tile k owns entries [start[k], start[k + 1]). A render thread
+/// fills one tile row's tiles into its own (bins.hpp's scheme), reused from row to row.
 template <class T>
 struct PinholeTiled {
     std::vector<std::uint32_t> start;
@@ -21,22 +22,43 @@ struct PinholeTiled {
     std::vector<std::int32_t> row0, row1;
 };
 
+/// One sphere as the binning carries it: its eye terms, root bound (once sorted, its depth
+/// bucket's), id and tiles.
+template <class T>
+struct PinholeEntry {
+    T fx, fy, fz, c, r2, lower, id;
+    TileRect rect;
+};
+
 /// Everything a pinhole render derives from the view, reused between renders (per thread).
 template <class T>
 struct PinholeWork {
-    AlignedVector<T> xs, ys;          ///< view-plane x per column, y per row, padded to whole tiles
-    AlignedVector<T> fx, fy, fz, c;   ///< per sphere, id order
-    std::vector<float> key;           ///< per sphere: a lower bound of its roots (rounded down)
-    std::vector<TileRect> rects;      ///< per sphere: the tiles its projection can reach
-    std::vector<std::uint32_t> order, count, fill;
+    AlignedVector<T> xs, ys;                 ///< view-plane x per column, y per row, padded to whole tiles
+    AlignedVector<T> fx, fy, fz, c;          ///< unbinned: per sphere, id order
+    std::vector<PinholeEntry<T>> by_id;      ///< binned: per sphere, id order
+    std::vector<float> key;                  ///< binned: per sphere, a lower bound of its roots (rounded down)
+    std::vector<std::uint32_t> order, count, fill;  ///< the depth order of the visible spheres
     std::vector<float> bucket_low;
-    PinholeTiled<T> tiled;
+    std::vector<PinholeEntry<T>> entry;      ///< per visible sphere, depth order
+    std::vector<PinholeEntry<T>> row_entry;  ///< per tile row, the entries reaching it, depth order
+    std::vector<std::uint32_t> tile_count;   ///< per chunk of `entry` and tile: its entries
+    std::vector<std::uint32_t> row_cursor;   ///< per chunk and tile row: its count, then its next slot
+    std::vector<std::uint32_t> row_start;    ///< per tile row: where its list starts in row_entry
+    std::vector<std::uint32_t> tile_start;   ///< per tile: where its list would start, rows concatenated
+    std::vector<PinholeTiled<T>> rows;       ///< per render thread: the tile row it is on
 };
 
-/// Fills xs, ys, fx, fy, fz, c for the view (always) and, when `binning`, key, rects and tiled.
-/// The grid is nx × ny tiles of kPinTileCols × kPinTileRows.
+/// Fills xs, ys for the view and, unbinned, fx, fy, fz, c; binned, the tile rows' lists, and
+/// sizes `rows` for `threads` render threads. The grid is nx × ny tiles of kPinTileCols ×
+/// kPinTileRows. The per-sphere passes run on up to `threads` threads, each over a contiguous
+/// chunk; the lists do not depend on the count.
 template <class T>
 void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeCamera& cam, const ViewPlane& vp,
-                          const PinholeBasis<T>& b, int nx, int ny, bool binning);
+                          const PinholeBasis<T>& b, int nx, int ny, bool binning, int threads);
+
+/// Binned: tile row `ty`'s tiles, tx = 0..nx−1, as tiles 0..nx−1 of `out` (one of w.rows), front
+/// to back. Rows may be filled concurrently into different `out`.
+template <class T>
+void fill_pinhole_row(const PinholeWork<T>& w, int nx, int ty, PinholeTiled<T>& out) noexcept;
 
 }  // namespace lanecast::detail

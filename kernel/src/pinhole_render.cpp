@@ -6,6 +6,8 @@
 #include "pinhole_bins.hpp"
 #include "pinhole_render.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 namespace lanecast::detail {
@@ -40,9 +42,8 @@ void render_hits_pinhole(const Scene::Impl& m, const ViewPlane& vp, const Render
     const SoaArrays<T>& a = m.soa<T>();
     const PinholeBasis<T> b = pinhole_basis<T>(cam, vp);
     const int nx = (vp.hres + kPinTileCols - 1) / kPinTileCols, ny = (vp.vres + kPinTileRows - 1) / kPinTileRows;
-    prepare_pinhole_view(w, a, cam, vp, b, nx, ny, opt.binning);
+    prepare_pinhole_view(w, a, cam, vp, b, nx, ny, opt.binning, threads);
     const PinholeTileFn<T> fn = tile_fn<T>(m, opt.binning);
-    const PinholeTiled<T>& tiled = w.tiled;
     // Work items are whole rows of tiles, so no output cache line is written by two threads.
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
@@ -50,18 +51,19 @@ void render_hits_pinhole(const Scene::Impl& m, const ViewPlane& vp, const Render
                           nullptr, nullptr, a.view.spheres.n, a.view.planes, a.view.epsilon,
                           b.ex, b.ey, b.ez, b.ux, b.uy, b.uz, b.vx, b.vy, b.vz, b.dwx, b.dwy, b.dwz,
                           w.xs.data(), w.ys.data(), vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
+        PinholeTiled<T>* const tiled = opt.binning ? &w.rows[std::size_t(omp_get_thread_num())] : nullptr;
 #pragma omp for schedule(dynamic, 1)
         for (int ty = 0; ty < ny; ++ty) {
+            if (opt.binning) fill_pinhole_row(w, nx, ty, *tiled);
             for (int tx = 0; tx < nx; ++tx) {
-                const std::size_t t = std::size_t(ty) * std::size_t(nx) + std::size_t(tx);
                 tl.c0 = tx * kPinTileCols, tl.r0 = ty * kPinTileRows;
                 tl.w = std::min(kPinTileCols, vp.hres - tl.c0), tl.h = std::min(kPinTileRows, vp.vres - tl.r0);
                 if (opt.binning) {
-                    const std::size_t e = tiled.start[t];
-                    tl.fx = tiled.fx.data() + e, tl.fy = tiled.fy.data() + e, tl.fz = tiled.fz.data() + e;
-                    tl.c = tiled.c.data() + e, tl.r2 = tiled.r2.data() + e, tl.lower = tiled.lower.data() + e;
-                    tl.id = tiled.id.data() + e, tl.row0 = tiled.row0.data() + e, tl.row1 = tiled.row1.data() + e;
-                    tl.ns = tiled.start[t + 1] - e;
+                    const std::size_t e = tiled->start[std::size_t(tx)];
+                    tl.fx = tiled->fx.data() + e, tl.fy = tiled->fy.data() + e, tl.fz = tiled->fz.data() + e;
+                    tl.c = tiled->c.data() + e, tl.r2 = tiled->r2.data() + e, tl.lower = tiled->lower.data() + e;
+                    tl.id = tiled->id.data() + e, tl.row0 = tiled->row0.data() + e, tl.row1 = tiled->row1.data() + e;
+                    tl.ns = tiled->start[std::size_t(tx) + 1] - e;
                 }
                 fn(tl);
             }

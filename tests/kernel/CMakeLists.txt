@@ -57,6 +57,7 @@ lanecast_add_test(kernel_pinhole_test
   pinhole_equivalence_test.cpp
   pinhole_reference_test.cpp
   pinhole_random_test.cpp
+  pinhole_binning_threads_test.cpp
   query_interval_test.cpp)
 target_link_libraries(kernel_pinhole_test PRIVATE lanecast_kernel_test_support lanecast::scenefile)
 

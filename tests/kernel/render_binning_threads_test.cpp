@@ -13,16 +13,10 @@ namespace lctest {
 namespace {
 
 using lanecast::Frame;
-using lanecast::Scene;
 
 template <class T>
 class RenderBinningThreads : public ::testing::Test {};
 TYPED_TEST_SUITE(RenderBinningThreads, RealTypes, RealTypeNames);
-
-const Scene& big_scene() {
-    static const Scene scene = lanecast::scenefile::make_random_scene(100000, 100000).builder.build().value();
-    return scene;
-}
 
 template <class T>
 Frame render_with(const lanecast::ViewPlane& vp, int threads, bool binning) {
@@ -30,13 +24,7 @@ Frame render_with(const lanecast::ViewPlane& vp, int threads, bool binning) {
     opt.precision = precision_of<T>();
     opt.threads = threads;
     opt.binning = binning;
-    return render_or_fail(big_scene(), vp, opt);
-}
-
-long hits_in(const Frame& f) {
-    long hits = 0;
-    for (const int id : f.id) hits += id >= 0;
-    return hits;
+    return render_or_fail(random_100000(), vp, opt);
 }
 
 TYPED_TEST(RenderBinningThreads, EveryThreadCountGivesTheSameBits) {

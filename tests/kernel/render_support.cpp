@@ -1,5 +1,7 @@
 #include "render_support.hpp"
 
+#include <scenefile/random_scene.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -94,6 +96,17 @@ bool is_silhouette(const std::vector<int>& id, int hres, int vres, std::size_t i
         return rr >= 0 && rr < vres && cc >= 0 && cc < hres && id[std::size_t(rr) * std::size_t(hres) + std::size_t(cc)] != id[i];
     };
     return differs(r - 1, c) || differs(r + 1, c) || differs(r, c - 1) || differs(r, c + 1);
+}
+
+const lanecast::Scene& random_100000() {
+    static const lanecast::Scene scene = lanecast::scenefile::make_random_scene(100000, 100000).builder.build().value();
+    return scene;
+}
+
+long hits_in(const lanecast::Frame& f) {
+    long hits = 0;
+    for (const int id : f.id) hits += id >= 0;
+    return hits;
 }
 
 }  // namespace lctest

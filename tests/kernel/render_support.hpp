@@ -70,6 +70,12 @@ void for_each_render(const std::vector<ObjectDesc>& objects, const lanecast::Vie
 }
 
 /// Number of pixels whose id or t bits differ; the first few are reported as failures.
+/// The benchmarks' random-100000 scene (scenefile::make_random_scene(100000, 100000)), built once.
+[[nodiscard]] const lanecast::Scene& random_100000();
+
+/// Pixels of `f` that hit something.
+[[nodiscard]] long hits_in(const lanecast::Frame& f);
+
 [[nodiscard]] long count_differences(const lanecast::Frame& a, const lanecast::Frame& b, const std::string& what);
 
 /// True if a 4-neighbour of pixel i of a hres-wide id map has a different id.
