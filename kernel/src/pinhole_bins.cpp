@@ -69,34 +69,56 @@ float root_floor(double len, double r, double u) noexcept {
 
 // Stable counting sort of the visible spheres into 4096 depth buckets of their keys (a bucket
 // index is monotone in the key); each bucket's smallest key then stands for all of its entries,
-// so the bounds are non-decreasing in the order and below every entry's own bound.
+// so the bounds are non-decreasing in the order and below every entry's own bound. On `team`
+// threads, each counting and placing a contiguous chunk of the ids: a bucket lists chunk 0's
+// spheres, then chunk 1's, ..., i.e. ascending ids as on one thread.
 template <class T>
-void depth_order(PinholeWork<T>& w, std::size_t n) {
+void depth_order(PinholeWork<T>& w, std::size_t n, int team) {
     constexpr std::uint32_t kBuckets = 4096;
-    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    for (std::size_t i = 0; i < n; ++i)
-        if (w.by_id[i].rect.tx0 <= w.by_id[i].rect.tx1 && std::isfinite(w.key[i])) lo = std::min(lo, w.key[i]), hi = std::max(hi, w.key[i]);
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    auto visible = [&](std::size_t i) { return w.by_id[i].rect.tx0 <= w.by_id[i].rect.tx1; };
+    float lo = inf, hi = -inf;
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1) reduction(min : lo) reduction(max : hi)
+    for (std::ptrdiff_t k = 0; k < count; ++k)
+        if (visible(std::size_t(k)) && std::isfinite(w.key[std::size_t(k)])) lo = std::min(lo, w.key[std::size_t(k)]), hi = std::max(hi, w.key[std::size_t(k)]);
     const double scale = hi > lo ? (kBuckets - 1) / (double(hi) - double(lo)) : 0.0;
     auto bucket = [&](float k) -> std::uint32_t {
         if (!std::isfinite(k)) return 0;  // −inf: spheres around the eye come first
         return std::min<std::uint32_t>(std::uint32_t((double(k) - double(lo)) * scale), kBuckets - 1);
     };
-    w.count.assign(kBuckets + 1, 0);
-    w.bucket_low.assign(kBuckets, std::numeric_limits<float>::infinity());
-    for (std::size_t i = 0; i < n; ++i) {
-        if (w.by_id[i].rect.tx0 > w.by_id[i].rect.tx1) continue;
-        const std::uint32_t b = bucket(w.key[i]);
-        ++w.count[b + 1];
-        w.bucket_low[b] = std::min(w.bucket_low[b], w.key[i]);
+    w.count.assign(std::size_t(team) * kBuckets, 0);
+    w.bucket_low.assign(std::size_t(team) * kBuckets, inf);
+#pragma omp parallel for schedule(static, 1) num_threads(team) if (team > 1)
+    for (int c = 0; c < team; ++c) {
+        std::uint32_t* const tally = w.count.data() + std::size_t(c) * kBuckets;
+        float* const low = w.bucket_low.data() + std::size_t(c) * kBuckets;
+        for (auto [i, end] = chunk_of(n, team, c); i < end; ++i) {
+            if (!visible(i)) continue;
+            const std::uint32_t b = bucket(w.key[i]);
+            ++tally[b], low[b] = std::min(low[b], w.key[i]);
+        }
     }
-    for (std::uint32_t b = 0; b < kBuckets; ++b) w.count[b + 1] += w.count[b];
-    w.order.resize(w.count[kBuckets]);
-    w.fill.assign(w.count.begin(), w.count.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (w.by_id[i].rect.tx0 > w.by_id[i].rect.tx1) continue;
-        const std::uint32_t b = bucket(w.key[i]);
-        w.order[w.fill[b]++] = std::uint32_t(i);
-        w.key[i] = w.bucket_low[b];  // from here on the key is the bucket's bound
+    // Each chunk's first slot per bucket (bucket-major, chunks in order); chunk 0's lows become
+    // the buckets' lows over every chunk.
+    std::uint32_t total = 0;
+    for (std::uint32_t b = 0; b < kBuckets; ++b)
+        for (int c = 0; c < team; ++c) {
+            std::uint32_t& slot = w.count[std::size_t(c) * kBuckets + b];
+            const std::uint32_t here = slot;
+            slot = total, total += here;
+            w.bucket_low[b] = std::min(w.bucket_low[b], w.bucket_low[std::size_t(c) * kBuckets + b]);
+        }
+    w.order.resize(total);
+#pragma omp parallel for schedule(static, 1) num_threads(team) if (team > 1)
+    for (int c = 0; c < team; ++c) {
+        std::uint32_t* const next = w.count.data() + std::size_t(c) * kBuckets;
+        for (auto [i, end] = chunk_of(n, team, c); i < end; ++i) {
+            if (!visible(i)) continue;
+            const std::uint32_t b = bucket(w.key[i]);
+            w.order[next[b]++] = std::uint32_t(i);
+            w.key[i] = w.bucket_low[b];  // from here on the key is the bucket's bound
+        }
     }
 }
 
@@ -136,7 +158,7 @@ void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const Pinhol
                                      real ? sphere_rect(dx, dy, dz, len, r, u, fr, cam, vp) : none};
         w.key[i] = real ? root_floor(len, r, u) : 0.0f;
     }
-    depth_order(w, n);
+    depth_order(w, n, team);
     // The tile rows' lists, by counting sorts that keep the depth order (bins.hpp's scheme):
     // each chunk of the order gathers its entries (one scattered read per sphere) and counts
     // them per tile and per tile row, then sends them to their rows' lists (a few sequential

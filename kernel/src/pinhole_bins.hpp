@@ -37,8 +37,9 @@ struct PinholeWork {
     AlignedVector<T> fx, fy, fz, c;          ///< unbinned: per sphere, id order
     std::vector<PinholeEntry<T>> by_id;      ///< binned: per sphere, id order
     std::vector<float> key;                  ///< binned: per sphere, a lower bound of its roots (rounded down)
-    std::vector<std::uint32_t> order, count, fill;  ///< the depth order of the visible spheres
-    std::vector<float> bucket_low;
+    std::vector<std::uint32_t> order;        ///< the depth order of the visible spheres
+    std::vector<std::uint32_t> count;        ///< per chunk and depth bucket: its count, then its next slot
+    std::vector<float> bucket_low;           ///< per chunk and bucket: the least key (chunk 0's: over all)
     std::vector<PinholeEntry<T>> entry;      ///< per visible sphere, depth order
     std::vector<PinholeEntry<T>> row_entry;  ///< per tile row, the entries reaching it, depth order
     std::vector<std::uint32_t> tile_count;   ///< per chunk of `entry` and tile: its entries
