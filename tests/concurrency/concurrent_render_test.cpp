@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -118,6 +119,33 @@ TEST(ConcurrentRender, WorkspaceReusedAcrossCallsOnOneThread) {
     const std::vector<Output> actual = render_all(jobs);  // this thread's workspace, every size in turn
     for (std::size_t j = 0; j < jobs.size(); ++j)
         EXPECT_TRUE(same_output(expected[j], actual[j])) << "seed " << kSeed << ", job " << j;
+}
+
+// Scenes above the 4096 spheres from which the binning's per-sphere passes run on the render's
+// threads (bins.cpp, pinhole_bins.cpp: chunked counting sorts, tile rows filled by the thread
+// that renders them), orthographic and pinhole, from two host threads with three workers each.
+TEST(ConcurrentRender, ChunkedBinningOrthographicAndPinhole) {
+    const Scene scene = random_builder(kSeed + 3, 6000).build().value();
+    std::vector<Job> jobs[2];
+    for (int host = 0; host < 2; ++host)
+        for (int k = 0; k < 4; ++k) {
+            RenderOptions o;
+            o.threads = 3;
+            o.precision = (k + host) % 2 == 0 ? Precision::f32 : Precision::f64;
+            if (k >= 2) {
+                o.camera.projection = Projection::pinhole;
+                o.camera.pinhole = PinholeCamera{{4, 3, 45}, {0, 0, 0}, {0, 1, 0}, 30, 1};
+            }
+            jobs[host].push_back({&scene, view(64 + 9 * k, 48, 0.7), o});
+        }
+    const std::vector<Output> expected[2] = {render_fresh(jobs[0]), render_fresh(jobs[1])};
+    for (const std::vector<Output>& host : expected)
+        for (const Output& o : host) EXPECT_GT(std::count_if(o.frame.id.begin(), o.frame.id.end(), [](int id) { return id >= 0; }), 1000);
+    std::vector<Output> actual[2];
+    run_together(2, [&](int h) { actual[h] = render_all(jobs[h]); });
+    for (int h = 0; h < 2; ++h)
+        for (std::size_t j = 0; j < jobs[h].size(); ++j)
+            EXPECT_TRUE(same_output(expected[h][j], actual[h][j])) << "seed " << kSeed + 3 << ", host " << h << ", job " << j;
 }
 
 }  // namespace
