@@ -88,7 +88,7 @@ void register_kernel(const std::string& name, const PinholeCase& pc, const Rende
                 benchmark::DoNotOptimize(image.rgb.data());
             } else {
                 benchmark::DoNotOptimize(render_into(frame, s.scene, vp, opt));
-                const Image8 shown = display(frame, vp.gamma);
+                const Image8 shown = display(frame, vp.gamma, ToneMap::max_to_one, opt.threads);
                 benchmark::DoNotOptimize(shown.rgb.data());
             }
             benchmark::ClobberMemory();

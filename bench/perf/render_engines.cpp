@@ -19,10 +19,11 @@ double pixels(const ViewPlane& vp) { return double(vp.hres) * double(vp.vres); }
 
 Tolerance tolerance(const BenchScene& s, Precision p) { return kernel_tolerance(p, s.scene.quadratic()); }
 
-/// Checks `fill` once against the reference, then times fill + display.
+/// Checks `fill` once against the reference, then times fill + display (on `threads`, as the
+/// render's own option).
 template <class Fill>
 void run_frame_engine(benchmark::State& st, const std::string& name, const RenderCase& rc, const Tolerance& tol,
-                      Fill&& fill) {
+                      int threads, Fill&& fill) {
     const BenchScene& s = rc.scene();
     const ViewPlane vp = rc.view(s);
     Frame frame;
@@ -33,7 +34,7 @@ void run_frame_engine(benchmark::State& st, const std::string& name, const Rende
     if (skip_on_error(st, error)) return;
     for (auto _ : st) {
         const bool ok = fill(frame);
-        const Image8 image = display(frame, vp.gamma);
+        const Image8 image = display(frame, vp.gamma, ToneMap::max_to_one, threads);
         benchmark::DoNotOptimize(ok);
         benchmark::DoNotOptimize(image.rgb.data());
         benchmark::ClobberMemory();
@@ -47,7 +48,7 @@ void register_kernel_render(const std::string& name, const RenderCase& rc, const
     benchmark::internal::Benchmark* b = add(name, [=](benchmark::State& st) {
         const Scene& scene = rc.scene().scene;
         const ViewPlane vp = rc.view(rc.scene());
-        run_frame_engine(st, name, rc, tolerance(rc.scene(), opt.precision),
+        run_frame_engine(st, name, rc, tolerance(rc.scene(), opt.precision), opt.threads,
                          [&](Frame& f) { return render_into(f, scene, vp, opt) == Status::ok; });
     });
     if (opt.threads != 1) b->UseRealTime();
@@ -104,7 +105,7 @@ void register_embree_render(const std::string& name, const RenderCase& rc) {
     add(name, [=](benchmark::State& st) {
         const EmbreeEngine& e = embree_of(rc.scene());
         const ViewPlane vp = rc.view(rc.scene());
-        run_frame_engine(st, name, rc, Tolerance::embree(), [&](Frame& f) {
+        run_frame_engine(st, name, rc, Tolerance::embree(), 1, [&](Frame& f) {
             const FlushDenormals ftz_daz;  // only while Embree runs: display and the check run without
             e.render_into(f, vp);
             return true;

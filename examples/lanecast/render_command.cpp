@@ -111,7 +111,7 @@ public:
             }
             best = std::min(best, seconds_since(start));
         }
-        if (hits) image = display(frame, view.gamma, tone);
+        if (hits) image = display(frame, view.gamma, tone, threads_);
 
         if (auto err = scenefile::write_png(png->stream(), image, png->name())) return fail(*err);
         if (hits) {

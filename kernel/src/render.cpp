@@ -161,7 +161,7 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
         Frame frame;
         if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok) return s;
         try {
-            image = display(frame, vp.gamma, tone);
+            image = display(frame, vp.gamma, tone, thread_count(opt));
         } catch (const std::bad_alloc&) {
             return Status::out_of_memory;
         }

@@ -3,6 +3,9 @@
 // equals display(render(...)) for every tracer, gamma and tone map.
 #include "oracle.hpp"
 #include "render_support.hpp"
+#include "test_config.hpp"
+
+#include <random>
 
 namespace lctest {
 namespace {
@@ -27,6 +30,16 @@ lanecast::Scene colourful(lanecast::ViewPlane& vp) {
     return std::move(scene).value();
 }
 
+// The reference's render of `scene` through `vp` with `tone`: ids and display bytes.
+auto reference_render(const lanecast::Scene& scene, const lanecast::ViewPlane& vp, ToneMap tone) {
+    auto world = make_ref_world<double, double>(scene, lanecast::Quadratic::stable);
+    world->vp.set_hres(vp.hres), world->vp.set_vres(vp.vres), world->vp.set_pixel_size(vp.pixel_size);
+    world->vp.set_gamma(vp.gamma), world->vp.set_zw(vp.zw);
+    world->vp.set_tone_map(tone == ToneMap::max_to_one ? scalar_ref::ToneMap::max_to_one
+                                                       : scalar_ref::ToneMap::clamp_to_colour);
+    return world->render_scene();
+}
+
 TEST(RenderDisplay, MatchesReferenceDisplayPixel) {
     lanecast::ViewPlane vp;
     const lanecast::Scene scene = colourful(vp);
@@ -34,12 +47,7 @@ TEST(RenderDisplay, MatchesReferenceDisplayPixel) {
         for (const ToneMap tone : {ToneMap::max_to_one, ToneMap::clamp_to_colour}) {
             SCOPED_TRACE("gamma " + std::to_string(gamma) + (tone == ToneMap::max_to_one ? " max-to-one" : " clamp"));
             vp.gamma = gamma;
-            auto world = make_ref_world<double, double>(scene, lanecast::Quadratic::stable);
-            world->vp.set_hres(vp.hres), world->vp.set_vres(vp.vres), world->vp.set_pixel_size(vp.pixel_size);
-            world->vp.set_gamma(gamma), world->vp.set_zw(vp.zw);
-            world->vp.set_tone_map(tone == ToneMap::max_to_one ? scalar_ref::ToneMap::max_to_one
-                                                               : scalar_ref::ToneMap::clamp_to_colour);
-            const auto ref = world->render_scene();
+            const auto ref = reference_render(scene, vp, tone);
             for (const auto precision : {lanecast::Precision::f32, lanecast::Precision::f64}) {
                 const lanecast::Frame f = render_or_fail(scene, vp, {precision});
                 ASSERT_EQ(f.id, ref.id);
@@ -66,6 +74,48 @@ TEST(RenderDisplay, RenderImageEqualsDisplayForEveryTracer) {
         ASSERT_EQ(lanecast::render_image(direct, scene, vp, opt), lanecast::Status::ok);
         EXPECT_TRUE(direct.rgb == lanecast::display(f, vp.gamma).rgb) << "tracer " << int(tracer);
     }
+}
+
+// display() on several threads (its rows split between them, each row starting its own run of
+// equal colours): the same bytes as the reference's, on a frame large enough for the team.
+TEST(RenderDisplay, ThreadsGiveTheReferenceBytes) {
+    lanecast::ViewPlane vp;
+    const lanecast::Scene scene = colourful(vp);
+    vp.hres = 200, vp.vres = 150, vp.pixel_size = 0.225, vp.gamma = 2.2;
+    for (const ToneMap tone : {ToneMap::max_to_one, ToneMap::clamp_to_colour}) {
+        const auto ref = reference_render(scene, vp, tone);
+        const lanecast::Frame f = render_or_fail(scene, vp, {lanecast::Precision::f64});
+        ASSERT_EQ(f.id, ref.id);
+        for (const int threads : {1, 2, 3, 7, 0, -1}) {
+            const lanecast::Image8 img = lanecast::display(f, vp.gamma, tone, threads);
+            EXPECT_TRUE(img.rgb == ref.rgb8) << "display() on " << threads << " threads vs the reference";
+        }
+        lanecast::Image8 direct;
+        const lanecast::RenderOptions opt{lanecast::Precision::f64, lanecast::Tracer::normal, 2};
+        ASSERT_EQ(lanecast::render_image(direct, scene, vp, opt, tone), lanecast::Status::ok);
+        EXPECT_TRUE(direct.rgb == lanecast::display(render_or_fail(scene, vp, opt), vp.gamma, tone).rgb)
+            << "render_image (normal tracer, 2 threads) vs display(render(...))";
+    }
+}
+
+// A frame of random colours in runs of random length (a run may cross rows): every thread
+// count maps it to the bytes one thread does.
+TEST(RenderDisplay, ThreadsAgreeOnRandomRuns) {
+    const std::uint64_t seed = test_seed();
+    std::mt19937_64 g(seed);
+    lanecast::Frame f;
+    f.hres = 173, f.vres = 121;
+    f.rgb.resize(std::size_t(f.hres) * std::size_t(f.vres));
+    std::uniform_real_distribution<float> colour(0.0f, 1.6f);
+    for (std::size_t i = 0; i < f.rgb.size();) {
+        const lanecast::Color c{colour(g), colour(g), colour(g)};
+        for (std::size_t run = 1 + g() % 400; run > 0 && i < f.rgb.size(); --run) f.rgb[i++] = c;
+    }
+    const lanecast::Image8 one = lanecast::display(f, 1.8, ToneMap::max_to_one, 1);
+    ASSERT_EQ(one.rgb.size(), f.rgb.size() * 3);
+    for (const int threads : {2, 3, 5, 0})
+        EXPECT_TRUE(lanecast::display(f, 1.8, ToneMap::max_to_one, threads).rgb == one.rgb)
+            << threads << " threads; LANECAST_TEST_SEED=" << seed;
 }
 
 }  // namespace

@@ -129,6 +129,9 @@ enum class RenderOutput { frame, image };
                                   const RenderOptions& opt = {}, ToneMap tone = ToneMap::max_to_one);
 
 /// Tone map, gamma (when != 1), then c ↦ (int)(255 c) per component; rows flipped to top first.
-[[nodiscard]] LANECAST_API Image8 display(const Frame& frame, double gamma, ToneMap tone = ToneMap::max_to_one);
+/// `threads` map rows in parallel (0 = all cores, as RenderOptions::threads; a negative count
+/// is one thread); the bytes are the same for any count.
+[[nodiscard]] LANECAST_API Image8 display(const Frame& frame, double gamma, ToneMap tone = ToneMap::max_to_one,
+                                          int threads = 1);
 
 }  // namespace lanecast
