@@ -7,6 +7,7 @@ option(LANECAST_BUILD_EXAMPLES "Build the lanecast tool" ${PROJECT_IS_TOP_LEVEL}
 option(LANECAST_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 include(python/python_deps.cmake)
 option(LANECAST_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ${lanecast_python_default})
+option(LANECAST_CCACHE "Compile through ccache when it is installed (top-level builds only)" ON)
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_CXX_STANDARD 20)
@@ -14,6 +15,14 @@ if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_CXX_EXTENSIONS ON)  # __float128 in scalar_ref
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release)
+  endif()
+  # The same sources are compiled for every preset and every fresh clone (CI); ccache answers
+  # the repeats. It caches compiler outputs only, so a missing package still fails the build.
+  if(LANECAST_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    find_program(LANECAST_CCACHE_PROGRAM ccache)
+    if(LANECAST_CCACHE_PROGRAM)
+      set(CMAKE_CXX_COMPILER_LAUNCHER "${LANECAST_CCACHE_PROGRAM}")
+    endif()
   endif()
 endif()
 
