@@ -1,5 +1,5 @@
 # lanecast_bench: Google Benchmark program, kernel vs scalar_ref vs Embree 3 (docs/design.md §9).
-# bench_plot: Markdown table and SVG sweep plot from its JSON output.
+# Its tables and figures: bench/plots.py.
 if(NOT TARGET lanecast::scenefile)
   message(STATUS "lanecast_bench: lanecast::scenefile (examples/) is not built; skipping bench/perf")
   return()
@@ -39,7 +39,3 @@ endif()
 if(embree_FOUND)
   target_link_libraries(lanecast_bench PRIVATE embree)
 endif()
-
-find_package(nlohmann_json 3 REQUIRED)
-add_executable(bench_plot plot.cpp)
-target_link_libraries(bench_plot PRIVATE lanecast::scenefile nlohmann_json::nlohmann_json lanecast::warnings)

@@ -7,6 +7,5 @@ add_executable(lanecast_error_report
   main.cpp
   variants.cpp
   timing.cpp
-  tables.cpp
-  plot_svg.cpp)
+  tables.cpp)
 target_link_libraries(lanecast_error_report PRIVATE lanecast::numerics lanecast::scenefile CLI11::CLI11 lanecast::warnings)

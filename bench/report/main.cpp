@@ -1,7 +1,8 @@
 // lanecast_error_report: for every kernel variant (precision × formulation, general packets
 // and coherent orthographic packets) the ns per ray–object test and the error metrics on
 // every stiff-case family against the __float128 reference (docs/design.md §8). Prints a Markdown
-// table; with --out DIR also writes DIR/error_vs_time.csv and DIR/error_vs_time.svg.
+// table; with --out DIR also writes DIR/error_vs_time.csv, from which bench/plots.py draws the
+// figure (error_vs_time.svg).
 #include "report_rows.hpp"
 #include "variants.hpp"
 
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
     std::string out_dir, isa_name = "best";
     int repetitions = 7;
     app.set_version_flag("--version", lanecast::version_text(), "Print the version and this CPU's ISAs, then exit");
-    app.add_option("--out", out_dir, "Directory for error_vs_time.csv and error_vs_time.svg");
+    app.add_option("--out", out_dir, "Directory for error_vs_time.csv (bench/plots.py --errors draws its figure)");
     app.add_option("--repetitions", repetitions, "Timing samples per variant; the median is reported")
         ->check(CLI::Range(1, 1000));
     app.add_option("--isa", isa_name, "Instruction set: sse4.2, avx2, avx512 or best")
@@ -58,10 +59,8 @@ int main(int argc, char** argv) {
                 "is measured, \"in band\": disagreements inside an ambiguity band.\n\n%s",
                 lanecast::to_string(probe->isa()), repetitions, report::markdown(*rows).c_str());
     if (out_dir.empty()) return 0;
-    const std::filesystem::path dir(out_dir);
-    for (const auto& [name, text] : {std::pair{"error_vs_time.csv", report::csv(*rows)},
-                                     std::pair{"error_vs_time.svg", report::svg(*rows)}})
-        if (const auto err = lanecast::scenefile::write_file_atomic((dir / name).string(), text)) return fail(*err, 1);
-    std::printf("\nwrote %s and %s\n", (dir / "error_vs_time.csv").c_str(), (dir / "error_vs_time.svg").c_str());
+    const std::string path = (std::filesystem::path(out_dir) / "error_vs_time.csv").string();
+    if (const auto err = lanecast::scenefile::write_file_atomic(path, report::csv(*rows))) return fail(*err, 1);
+    std::printf("\nwrote %s\n", path.c_str());
     return 0;
 }

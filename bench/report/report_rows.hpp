@@ -23,7 +23,6 @@ struct Variant {
 /// One variant on one family.
 struct Row {
     std::string variant, family, mode, path;
-    bool is_float = true, stable = true, ortho = false;  ///< the variant's kind (the plot's marker)
     double ns_per_test = 0;  ///< median ns per ray–object test of the variant (same for all its rows)
     std::size_t rays = 0, compared = 0, misclassified = 0, ambiguous = 0, hard = 0;
     double p50 = 0, p99 = 0, max = 0, cond_max = 0, max_ulps = 0;
@@ -31,11 +30,7 @@ struct Row {
 
 /// The Markdown table printed to stdout.
 [[nodiscard]] std::string markdown(const std::vector<Row>& rows);
-/// CSV with a header line, one line per row.
+/// CSV with a header line, one line per row (bench/plots.py --errors draws it).
 [[nodiscard]] std::string csv(const std::vector<Row>& rows);
-/// A standalone SVG: p99 error (log y) against ns per test (x), a marker per row — colour by
-/// family, shape by precision × formulation, hollow for the orthographic path — a column
-/// label per variant, and legends.
-[[nodiscard]] std::string svg(const std::vector<Row>& rows);
 
 }  // namespace report

@@ -26,7 +26,6 @@ namespace {
 Row row_of(const Variant& v, const numerics::Family& f, numerics::Path path, double ns, const numerics::ErrorStats& s) {
     Row r;
     r.variant = v.name, r.family = f.name, r.mode = numerics::to_string(f.mode), r.path = numerics::to_string(path);
-    r.is_float = v.is_float, r.stable = v.q == lanecast::Quadratic::stable, r.ortho = v.ortho;
     r.ns_per_test = ns;
     r.rays = s.rays, r.compared = s.compared, r.misclassified = s.misclassified, r.ambiguous = s.ambiguous;
     r.hard = s.hard_total();

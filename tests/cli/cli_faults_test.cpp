@@ -124,18 +124,18 @@ TEST_F(CliTest, TooManyPixelsNamesTheRequest) {
 }
 
 #ifdef LANECAST_REPORT_EXE
+// The report's one output file (its figure is bench/plots.py's) is replaced atomically: a
+// failed write leaves the earlier CSV as it was and no other file behind.
 TEST_F(CliTest, ErrorReportUnderFileSizeLimitKeepsEarlierFiles) {
     dir.write("error_vs_time.csv", "old csv");
-    dir.write("error_vs_time.svg", "old svg");
     const std::string command = "cd '" + dir.path().string() + "' && prlimit --fsize=600 '" LANECAST_REPORT_EXE
                                 "' --repetitions 1 --out . >/dev/null 2>err.txt";
     const int raw = std::system(command.c_str());
     EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) != 0) << "raw status " << raw;
     const std::string err = read_file(dir.file("err.txt"));
     EXPECT_NE(err.find("File too large"), std::string::npos) << err;
-    for (const std::string& name : dir.entries()) EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+    EXPECT_EQ(dir.entries(), (Names{"err.txt", "error_vs_time.csv"}));
     EXPECT_TRUE(read_file(dir.file("error_vs_time.csv")) == "old csv") << "the CSV was changed";
-    EXPECT_TRUE(read_file(dir.file("error_vs_time.svg")) == "old svg") << "the SVG was changed";
 }
 #endif
 

@@ -9,7 +9,12 @@ set(lanecast_pytest_env
 set(lanecast_pytest ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --rootdir=${CMAKE_CURRENT_SOURCE_DIR})
 
 add_test(NAME python.module
-  COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR} --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_dask_example.py)
+  COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR} --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_dask_example.py
+          --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py)
 add_test(NAME python.dask_example COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_dask_example.py)
-set_tests_properties(python.module python.dask_example PROPERTIES ENVIRONMENT "${lanecast_pytest_env}")
+# bench/plots.py on the committed bench/results. Without matplotlib its tests skip; -rs prints
+# the reason, which CTest then reports as a skip rather than a pass.
+add_test(NAME python.plots COMMAND ${lanecast_pytest} -rs ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py)
+set_tests_properties(python.module python.dask_example python.plots PROPERTIES ENVIRONMENT "${lanecast_pytest_env}")
+set_tests_properties(python.plots PROPERTIES SKIP_REGULAR_EXPRESSION "could not import 'matplotlib'")
 set_tests_properties(python.dask_example PROPERTIES TIMEOUT 600)
