@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
     using namespace lanecast::cli;
-    CLI::App app{"Orthographic ray casting of spheres and planes (lanecast kernel).", "lanecast"};
+    CLI::App app{"Ray casting of spheres and planes through orthographic and pinhole cameras (lanecast kernel).", "lanecast"};
     app.require_subcommand(1);
     app.set_version_flag("--version", lanecast::version_text(), "Print the version and this CPU's ISAs, then exit");
     std::vector<std::unique_ptr<Command>> commands;
