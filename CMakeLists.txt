@@ -45,7 +45,10 @@ if(LANECAST_BUILD_TESTS OR LANECAST_BUILD_BENCH)
   add_subdirectory(numerics)  # lanecast::numerics: shared by tests/stiff and bench/report
 endif()
 if(LANECAST_BUILD_EXAMPLES OR LANECAST_BUILD_TESTS OR LANECAST_BUILD_FUZZERS OR LANECAST_BUILD_PYTHON)
-  add_subdirectory(examples)
+  add_subdirectory(scenefile)  # lanecast::scenefile: scene files, rays, hits, PNG
+endif()
+if(LANECAST_BUILD_EXAMPLES OR LANECAST_BUILD_TESTS)
+  add_subdirectory(examples)   # the lanecast tool
 endif()
 if(LANECAST_BUILD_PYTHON)
   add_subdirectory(python)

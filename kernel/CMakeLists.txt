@@ -6,38 +6,41 @@ find_package(OpenMP REQUIRED)
 # Those files hold only ISA-namespaced templates, so no inline function compiled for a
 # wide ISA can be picked by the linker for baseline code.
 set(lanecast_isa_sources
-  src/isa_sse42.cpp
-  src/isa_avx2.cpp
-  src/isa_avx512.cpp
-  src/pinhole_isa_sse42.cpp
-  src/pinhole_isa_avx2.cpp
-  src/pinhole_isa_avx512.cpp)
-set_source_files_properties(src/isa_sse42.cpp src/pinhole_isa_sse42.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2;-mpopcnt")
-set_source_files_properties(src/isa_avx2.cpp src/pinhole_isa_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
+  src/isa/isa_sse42.cpp
+  src/isa/isa_avx2.cpp
+  src/isa/isa_avx512.cpp
+  src/isa/pinhole_isa_sse42.cpp
+  src/isa/pinhole_isa_avx2.cpp
+  src/isa/pinhole_isa_avx512.cpp)
+set_source_files_properties(src/isa/isa_sse42.cpp src/isa/pinhole_isa_sse42.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2;-mpopcnt")
+set_source_files_properties(src/isa/isa_avx2.cpp src/isa/pinhole_isa_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
 # -Wno-(maybe-)uninitialized: GCC 12 false positives inside its own avx512fintrin.h.
-set_source_files_properties(src/isa_avx512.cpp src/pinhole_isa_avx512.cpp PROPERTIES
+set_source_files_properties(src/isa/isa_avx512.cpp src/isa/pinhole_isa_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx2;-mpopcnt;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>")
 
+# One folder a layer (docs/design.md, Architecture): common/ (lanes, ids, status), scene/ (the SoA store),
+# isa/ (the per-ISA tables and the run-time pick), geometry/ (the solves), query/ (packet and
+# stream entry kernels), bvh/ (build and traversal), render/ (tracers, display, the two cameras).
 add_library(lanecast_kernel
-  src/version.cpp
-  src/status.cpp
-  src/isa.cpp
-  src/scene_builder.cpp
-  src/scene.cpp
-  src/bvh_build.cpp
-  src/bvh_morton.cpp
-  src/bvh_scene.cpp
-  src/bins.cpp
-  src/ortho_order.cpp
-  src/ortho_render.cpp
-  src/camera.cpp
-  src/pinhole_packets.cpp
-  src/pinhole_bins.cpp
-  src/pinhole_render.cpp
-  src/tracers.cpp
-  src/render.cpp
-  src/memory_budget.cpp
-  src/display.cpp
+  src/common/version.cpp
+  src/common/status.cpp
+  src/common/memory_budget.cpp
+  src/scene/scene_builder.cpp
+  src/scene/scene.cpp
+  src/isa/isa.cpp
+  src/bvh/bvh_build.cpp
+  src/bvh/bvh_morton.cpp
+  src/bvh/bvh_scene.cpp
+  src/render/render.cpp
+  src/render/camera.cpp
+  src/render/tracers.cpp
+  src/render/display.cpp
+  src/render/ortho/ortho_bins.cpp
+  src/render/ortho/ortho_order.cpp
+  src/render/ortho/ortho_render.cpp
+  src/render/pinhole/pinhole_packets.cpp
+  src/render/pinhole/pinhole_bins.cpp
+  src/render/pinhole/pinhole_render.cpp
   ${lanecast_isa_sources})
 add_library(lanecast::kernel ALIAS lanecast_kernel)
 # Static (the default) or shared (-DBUILD_SHARED_LIBS=ON), position-independent either way so
@@ -59,6 +62,8 @@ include(GenerateExportHeader)
 generate_export_header(lanecast_kernel BASE_NAME lanecast EXPORT_MACRO_NAME LANECAST_API
   EXPORT_FILE_NAME ${lanecast_generated_include}/lanecast/export.hpp)
 configure_file(version.hpp.in ${lanecast_generated_include}/lanecast/version.hpp @ONLY)
+# Internal headers are included by their layer, "bvh/bvh.hpp", from src/.
+target_include_directories(lanecast_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(lanecast_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${lanecast_generated_include}>

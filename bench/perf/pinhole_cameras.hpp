@@ -7,7 +7,7 @@
 
 namespace lanecast::bench {
 
-/// The camera of the tool's built-in "chapter3-opener-pinhole" (examples/scenefile): the opener's
+/// The camera of the tool's built-in "chapter3-opener-pinhole" (scenefile/): the opener's
 /// 35 spheres from above right, in its 400 × 400 frame of pixel size 0.5.
 inline constexpr PinholeCamera kOpenerPinhole{{100, 80, 300}, {-10, -5, -100}, {0, 1, 0}, 370, 1};
 

@@ -25,7 +25,7 @@ struct PyScene {
 [[nodiscard]] PyScene scene_from_arrays(pybind11::handle spheres, pybind11::handle planes, pybind11::handle colors,
                                         double epsilon, const std::string& quadratic, const std::string& precisions);
 
-/// A scene file (examples/scenefile's JSON format) or a built-in scene name, built with the
+/// A scene file (scenefile/'s JSON format) or a built-in scene name, built with the
 /// given settings. Raises ValueError with the loader's one-line message ("PATH: objects[3]: ...").
 [[nodiscard]] PyScene scene_from_file(const std::string& path, const std::string& quadratic,
                                       const std::string& precisions);

@@ -7,6 +7,6 @@ add_executable(bvh_large_ids_test bvh_large_ids_test.cpp)
 target_link_libraries(bvh_large_ids_test PRIVATE lanecast::kernel GTest::gtest_main lanecast::warnings)
 gtest_discover_tests(bvh_large_ids_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS heavy TIMEOUT 600)
 
-# The builder's Morton order, an internal step (kernel/src/bvh_morton.hpp) tested directly.
+# The builder's Morton order, an internal step (kernel/src/bvh/bvh_morton.hpp) tested directly.
 lanecast_add_test(bvh_morton_test bvh_morton_test.cpp)
 target_include_directories(bvh_morton_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)

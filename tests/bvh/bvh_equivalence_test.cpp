@@ -154,7 +154,7 @@ TYPED_TEST(BvhEquivalence, DuplicatesTieToLowerId) {
     });
 }
 
-// Just below and just above the crossover (768 spheres, kernel/src/bvh_scene.hpp): the automatic
+// Just below and just above the crossover (768 spheres, kernel/src/bvh/bvh_scene.hpp): the automatic
 // choice flips, the answers do not.
 TYPED_TEST(BvhEquivalence, AroundTheCrossover) {
     using T = TypeParam;

@@ -1,8 +1,8 @@
-// The Morton order that splits the top levels of large BVHs (kernel/src/bvh_morton.hpp), against
+// The Morton order that splits the top levels of large BVHs (kernel/src/bvh/bvh_morton.hpp), against
 // a bit-by-bit interleave written here. Answers never depend on it (the BVH suites compare
 // every query with brute force), so this checks what the builder relies on: the records are
 // a permutation of the input, sorted by code, ties in input order, codes as defined.
-#include "bvh_morton.hpp"
+#include "bvh/bvh_morton.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The packet traversal (kernel/src/bvh_packet.hpp) on packets whose rays cannot share one
+// The packet traversal (kernel/src/bvh/bvh_packet.hpp) on packets whose rays cannot share one
 // interval hull, so that the tree is walked ray by ray inside the packet: double directions
 // beyond 2^±60 (the box test rescales each such ray), mixed with ordinary ones, in general
 // and coherent packets. Same id and t bits as brute force.

@@ -27,7 +27,8 @@ lanecast_add_test(kernel_semantics_test
   semantics_geometry_oracle_test.cpp
   semantics_rescale_test.cpp
   semantics_scene_test.cpp
-  semantics_interval_test.cpp)
+  semantics_interval_test.cpp
+  semantics_query_interval_test.cpp)
 target_link_libraries(kernel_semantics_test PRIVATE lanecast_kernel_test_support)
 
 lanecast_add_test(kernel_validation_test
@@ -57,8 +58,7 @@ lanecast_add_test(kernel_pinhole_test
   pinhole_equivalence_test.cpp
   pinhole_reference_test.cpp
   pinhole_random_test.cpp
-  pinhole_binning_threads_test.cpp
-  query_interval_test.cpp)
+  pinhole_binning_threads_test.cpp)
 target_link_libraries(kernel_pinhole_test PRIVATE lanecast_kernel_test_support lanecast::scenefile)
 
 # ErrorCode on every failure site, Expected::value() on a failure, out of memory (docs/design.md §15).

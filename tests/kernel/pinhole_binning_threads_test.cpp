@@ -1,4 +1,4 @@
-// The pinhole binning's parallel passes (kernel/src/pinhole_bins.cpp: chunks of the depth order,
+// The pinhole binning's parallel passes (kernel/src/render/pinhole/pinhole_bins.cpp: chunks of the depth order,
 // tile rows filled by the thread that renders them) give the same bits for any number of
 // threads, equal to the unbinned render (docs/design.md §13), on scenes of 10^5 spheres: above
 // the 4096 from which those passes run in parallel, and above the BVH crossover, so the sphere

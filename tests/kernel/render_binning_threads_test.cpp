@@ -1,4 +1,4 @@
-// The binning's parallel passes (kernel/src/bins.cpp: chunks of the scene's cached
+// The binning's parallel passes (kernel/src/render/ortho/ortho_bins.cpp: chunks of the scene's cached
 // front-to-back order, tile rows filled by the thread that renders them) give the same bits
 // for any number of threads, equal to the unbinned render (docs/design.md §10), on the
 // benchmark's 10^5-sphere scene: above the 4096 spheres from which those passes run in

@@ -1,4 +1,4 @@
-// Directions whose d·d is not a normal number (docs/design.md §5, §8; kernel/src/traverse.hpp): the
+// Directions whose d·d is not a normal number (docs/design.md §5, §8; kernel/src/query/traverse.hpp): the
 // kernel rescales such a lane by 2^-k (k = exponent of its largest component), which is exact,
 // so t comes back exactly; a direction whose largest component is subnormal stays a miss. Every
 // entry point (RayPacket, CoherentPacket, stream), ISA and formulation; float and double; lanes

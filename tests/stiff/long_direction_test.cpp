@@ -28,7 +28,7 @@ TEST(LongDirection, StableSolveSurvivesLongDirectionTimesLargeRadius) {
 // Found by this suite: a direction whose d·d is not a normal float (|d| < ~1.1e-19 or
 // > ~1.8e19) used to miss like a NaN lane, though t is an ordinary float here (2e20; 1e-19
 // with epsilon 0). The kernel now rescales such lanes by a power of two (exact; t and epsilon
-// scale exactly), see rescale_lanes in kernel/src/traverse.hpp.
+// scale exactly), see rescale_lanes in kernel/src/query/traverse.hpp.
 TEST(LongDirection, TinyAndHugeDirectionsAreAnswered) {
     numerics::Object sphere;
     sphere.sphere.radius = 1;

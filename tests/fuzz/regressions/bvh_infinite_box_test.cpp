@@ -1,7 +1,7 @@
 // Found by fuzz_kernel_diff: a double-only scene with a sphere beyond float's range (centre
 // 1e180, or FLT_MAX) has an infinite float box, whose centroid was inf or NaN; the BVH build
 // then binned it with int(NaN) (undefined; in Release an out-of-range bin index). Fixed in
-// kernel/src/bvh_build.cpp (finite centroids, binning in double). The fuzzer's
+// kernel/src/bvh/bvh_build.cpp (finite centroids, binning in double). The fuzzer's
 // input: tests/fuzz/corpus/kernel/regression-bvh-infinite-float-box.
 #include <lanecast/lanecast.hpp>
 

@@ -2,7 +2,7 @@
 // its t' scaled back by 2^−k. The interval used to be scaled by 2^k, so a t' inside it could be
 // reported as a t outside: t = 0 with tmin = 0 (underflow; found with d.x = 1.8e199 and a plane
 // through subnormal points), or t = inf with an id (overflow, tiny d). Fixed by exact scaled
-// bounds (kernel/src/scaled_bounds.hpp). Input: tests/fuzz/corpus/kernel/regression-rescaled-root-underflow.
+// bounds (kernel/src/geometry/scaled_bounds.hpp). Input: tests/fuzz/corpus/kernel/regression-rescaled-root-underflow.
 #include <lanecast/lanecast.hpp>
 
 #include <gtest/gtest.h>

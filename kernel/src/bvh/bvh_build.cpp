@@ -1,0 +1,241 @@
+// Binned-SAH construction of the 8-wide BVH (Wald 2007, "On fast Construction of SAH-based
+// Bounding Volume Hierarchies"): each node starts as one cluster of spheres and splits the
+// cluster of largest surface area by the best of 16 centroid bins until it has 8 children.
+// Primitives live in one array of records that the splits partition in place, so every pass
+// is sequential; each bin keeps its box and centroid bounds, so a split yields both children's
+// bounds without another pass. Above kMortonAbove spheres a cluster is split by Morton code
+// instead (bvh_morton.hpp): no pass per split, and the boxes come up from the children.
+#include "bvh/bvh.hpp"
+#include "bvh/bvh_morton.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace lanecast::detail {
+
+namespace {
+
+constexpr int kBins = 16;
+// Beyond this depth clusters are split at their median: the tree depth stays logarithmic
+// whatever the distribution, so the traversal's fixed stack (bvh_traverse.hpp) cannot overflow.
+constexpr int kSahDepth = 32;
+// Larger ranges are split by Morton code. Below this the clusters' records (40 bytes each) fit
+// in L2 and the binned-SAH passes over them are cheap; above it the passes stream from memory
+// and took most of the build (about 50 % of a 10^6-sphere scene build before the Morton levels).
+constexpr std::uint32_t kMortonAbove = 512;
+
+struct Box {
+    float lo[3] = {INFINITY, INFINITY, INFINITY};
+    float hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    void grow(const Box& b) noexcept {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], b.lo[a]), hi[a] = std::max(hi[a], b.hi[a]);
+    }
+    void grow(const BvhPrim& p) noexcept {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p.lo[a]), hi[a] = std::max(hi[a], p.hi[a]);
+    }
+    void grow(const float* p) noexcept {
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+    }
+    [[nodiscard]] double area() const noexcept {
+        const double x = double(hi[0]) - lo[0], y = double(hi[1]) - lo[1], z = double(hi[2]) - lo[2];
+        return x < 0 ? 0.0 : x * y + y * z + z * x;
+    }
+};
+
+using Prim = BvhPrim;
+
+struct Cluster {
+    std::uint32_t begin, end;
+    Box box, centroids;
+    [[nodiscard]] std::uint32_t size() const noexcept { return end - begin; }
+};
+
+class Builder {
+public:
+    Builder(std::vector<Prim>& prims, int leaf_max, Bvh& out) : leaf_max_(std::uint32_t(leaf_max)), out_(out), prims_(prims) {}
+
+    void run() {
+        out_.nodes.clear();
+        out_.leaves = 0, out_.depth = 0;
+        const auto n = std::uint32_t(prims_.size());
+        if (n > kMortonAbove) codes_ = morton_sort(prims_);
+        if (!codes_.empty() && codes_.front() != codes_.back())
+            morton(0, n, 1);
+        else
+            node(bounds(0, n), 1);
+        codes_ = {};
+        // The node count is known only now (about one per 40 spheres with 16-sphere leaves):
+        // a reservation up front would have to assume the worst, n/4 nodes, 64 bytes a sphere.
+        out_.nodes.shrink_to_fit();
+    }
+
+private:
+    Cluster bounds(std::uint32_t begin, std::uint32_t end) const noexcept {
+        Cluster c{begin, end, {}, {}};
+        for (std::uint32_t k = begin; k < end; ++k) c.box.grow(prims_[k]), c.centroids.grow(prims_[k].c);
+        return c;
+    }
+
+    // Splits `c` in two (both non-empty): the best binned SAH plane on the axis of largest
+    // centroid extent, or the median position when the centroids coincide or the tree is deep.
+    std::pair<Cluster, Cluster> split(const Cluster& c, int depth) {
+        int axis = 0;
+        // In double: the extent of finite float centroids can exceed float's range.
+        auto extent_on = [&c](int a) { return double(c.centroids.hi[a]) - double(c.centroids.lo[a]); };
+        for (int a = 1; a < 3; ++a)
+            if (extent_on(a) > extent_on(axis)) axis = a;
+        const double lo = c.centroids.lo[axis], extent = extent_on(axis);
+        if (extent > 0 && depth <= kSahDepth) {
+            const double scale = double(kBins) / extent;
+            auto bin = [&](const Prim& p) { return std::min(kBins - 1, int((double(p.c[axis]) - lo) * scale)); };
+            Box boxes[kBins], cents[kBins];
+            std::uint32_t counts[kBins] = {};
+            for (std::uint32_t k = c.begin; k < c.end; ++k) {
+                const int b = bin(prims_[k]);
+                boxes[b].grow(prims_[k]), cents[b].grow(prims_[k].c), counts[b] += 1;
+            }
+            double right_area[kBins];
+            Box acc;
+            for (int b = kBins - 1; b > 0; --b) acc.grow(boxes[b]), right_area[b] = acc.area();
+            acc = Box{};
+            double best = std::numeric_limits<double>::infinity();
+            int best_bin = -1;
+            std::uint32_t left = 0;
+            for (int b = 1; b < kBins; ++b) {
+                acc.grow(boxes[b - 1]), left += counts[b - 1];
+                const double cost = acc.area() * left + right_area[b] * (c.size() - left);
+                if (left > 0 && left < c.size() && cost < best) best = cost, best_bin = b;
+            }
+            if (best_bin > 0) {
+                Cluster l{c.begin, c.begin, {}, {}}, r{0, c.end, {}, {}};
+                for (int b = 0; b < kBins; ++b) {
+                    Cluster& side = b < best_bin ? l : r;
+                    side.box.grow(boxes[b]), side.centroids.grow(cents[b]);
+                    if (b < best_bin) l.end += counts[b];
+                }
+                std::partition(prims_.begin() + c.begin, prims_.begin() + c.end,
+                               [&](const Prim& p) { return bin(p) < best_bin; });
+                r.begin = l.end;
+                return {l, r};
+            }
+        }
+        const std::uint32_t mid = c.begin + c.size() / 2;
+        if (extent > 0)  // deep: a true median on the axis keeps both halves spatially apart
+            std::nth_element(prims_.begin() + c.begin, prims_.begin() + mid, prims_.begin() + c.end,
+                             [axis](const Prim& a, const Prim& b) { return a.c[axis] < b.c[axis]; });
+        return {bounds(c.begin, mid), bounds(mid, c.end)};
+    }
+
+    // Builds the node for cluster `c` (more than leaf_max spheres) and returns its index.
+    std::uint32_t node(const Cluster& c, int depth) {
+        out_.depth = std::max(out_.depth, depth);
+        Cluster kids[kBvhWidth] = {c};
+        int n = 1;
+        while (n < kBvhWidth) {
+            int pick = -1;
+            for (int k = 0; k < n; ++k)
+                if (kids[k].size() > 1 && (pick < 0 || worth(kids[k]) > worth(kids[pick]))) pick = k;
+            if (pick < 0 || (n > 1 && worth(kids[pick]).first == 0)) break;
+            auto [a, b] = split(kids[pick], depth);
+            kids[pick] = a, kids[n++] = b;
+        }
+        const std::uint32_t self = std::uint32_t(out_.nodes.size());
+        out_.nodes.emplace_back();
+        empty_slots(out_.nodes[self]);
+        for (int k = 0; k < n; ++k) {
+            BvhNode& nd = out_.nodes[self];
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = kids[k].box.lo[a], nd.box[a + 3][k] = kids[k].box.hi[a];
+            if (kids[k].size() <= leaf_max_) {
+                nd.first[k] = kids[k].begin, nd.count[k] = std::uint8_t(kids[k].size());
+                out_.leaves += 1;
+            } else {
+                const std::uint32_t child = node(kids[k], depth + 1);
+                out_.nodes[self].first[k] = child;
+            }
+        }
+        return self;
+    }
+
+    // Builds the node for spheres [begin, end) (more than kMortonAbove, not all of one Morton
+    // code) and returns its box: the range is split where the highest bit that differs among its
+    // codes changes, the largest range first, until the node has 8 children. Children of at most
+    // kMortonAbove spheres, or of one code, are built by binned SAH.
+    Box morton(std::uint32_t begin, std::uint32_t end, int depth) {
+        out_.depth = std::max(out_.depth, depth);
+        struct Range {
+            std::uint32_t begin, end;
+            [[nodiscard]] std::uint32_t size() const noexcept { return end - begin; }
+        };
+        auto splittable = [this](const Range& r) { return r.size() > leaf_max_ && codes_[r.begin] != codes_[r.end - 1]; };
+        Range kids[kBvhWidth] = {{begin, end}};
+        int n = 1;
+        while (n < kBvhWidth) {
+            int pick = -1;
+            for (int k = 0; k < n; ++k)
+                if (splittable(kids[k]) && (pick < 0 || kids[k].size() > kids[pick].size())) pick = k;
+            if (pick < 0) break;
+            const Range r = kids[pick];
+            const int bit = 31 - std::countl_zero(codes_[r.begin] ^ codes_[r.end - 1]);
+            const auto mid = std::partition_point(codes_.begin() + r.begin, codes_.begin() + r.end,
+                                                  [bit](std::uint32_t code) { return ((code >> bit) & 1u) == 0; });
+            const auto m = std::uint32_t(mid - codes_.begin());
+            kids[pick] = {r.begin, m}, kids[n++] = {m, r.end};
+        }
+        const std::uint32_t self = std::uint32_t(out_.nodes.size());
+        out_.nodes.emplace_back();
+        empty_slots(out_.nodes[self]);
+        Box box;
+        for (int k = 0; k < n; ++k) {
+            Box kid;
+            std::uint32_t first = 0, count = 0;
+            if (kids[k].size() > kMortonAbove && splittable(kids[k])) {
+                first = std::uint32_t(out_.nodes.size());
+                kid = morton(kids[k].begin, kids[k].end, depth + 1);
+            } else {
+                const Cluster c = bounds(kids[k].begin, kids[k].end);
+                kid = c.box;
+                if (c.size() <= leaf_max_)
+                    first = c.begin, count = c.size(), out_.leaves += 1;
+                else
+                    first = node(c, depth + 1);
+            }
+            BvhNode& nd = out_.nodes[self];
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = kid.lo[a], nd.box[a + 3][k] = kid.hi[a];
+            nd.first[k] = first, nd.count[k] = std::uint8_t(count);
+            box.grow(kid);
+        }
+        return box;
+    }
+
+    static void empty_slots(BvhNode& nd) noexcept {
+        for (int k = 0; k < kBvhWidth; ++k) {
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = INFINITY, nd.box[a + 3][k] = -INFINITY;
+            nd.first[k] = 0, nd.count[k] = 0;
+        }
+    }
+
+    // How much splitting a cluster is worth, compared as (rank, surface area): clusters too
+    // big for a leaf (rank 2) come first; one that fits a leaf is split (rank 1) only while
+    // that leaf would be more than half full; rank 0 is not split.
+    std::pair<int, double> worth(const Cluster& c) const noexcept {
+        const int rank = c.size() > leaf_max_ ? 2 : c.size() > leaf_max_ / 2 ? 1 : 0;
+        return {rank, c.box.area()};
+    }
+
+    std::uint32_t leaf_max_;
+    Bvh& out_;
+    std::vector<Prim>& prims_;
+    std::vector<std::uint32_t> codes_;  ///< Morton codes of prims_ in order (large builds only)
+};
+
+}  // namespace
+
+void build_bvh(std::vector<BvhPrim>& prims, int leaf_max, Bvh& out) {
+    Builder(prims, leaf_max, out).run();
+}
+
+}  // namespace lanecast::detail

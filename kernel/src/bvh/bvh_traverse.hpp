@@ -1,0 +1,244 @@
+#pragma once
+// Single-ray traversal of the 8-wide BVH (bvh.hpp): the 8 child boxes of a node against one
+// ray in one vector per slab, children visited near to far, culled by the current nearest t;
+// leaves are W spheres per vector with the same solve as the brute-force loop, so t is the
+// same bit for bit. The traversal order is not id order: exact ties go to the lower id.
+//
+// Why no hit is lost (docs/design.md §12). The sphere solves accept rays that pass slightly
+// outside the exact sphere (rounding of Δ), and place the hit point slightly off it; both
+// errors are below K·u·(|f| + r), f = o − c (stable and orthographic solves; textbook's
+// cancellation in b² − 4ac admits u·|f|²/r). Each box is therefore widened per ray by
+//   pad = (8 u_float + 64 u_T)(S + M)  [+ 64 u_T (S + M)² / r_min for textbook],
+// S = |ox| + |oy| + |oz| ≥ |o|, M = max |cx| + |cy| + |cz| + r ≥ |c| + r ≥ |f| + r − |o|,
+// where the 8 u_float also covers the float boxes and the slab arithmetic. Slabs use the
+// near/far plane by the sign of d (−0 counts as negative, matching 1/−0 = −inf); a 0·inf
+// NaN (d component 0, origin on the plane) is ignored by the NaN-dropping min/max, which
+// leaves that slab unbounded; the far distance is widened by 1 + 2γ₃ (Ize 2013, "Robust BVH
+// Ray Traversal"). A box is skipped only if its (padded) entry lies beyond the nearest t or
+// its exit at or before tmin.
+#include "bvh/bvh.hpp"
+#include "query/traverse.hpp"
+
+#include <immintrin.h>
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace lanecast::detail {
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
+
+/// The vector that holds a node's 8 float slab values: one 8-lane vector where the ISA has
+/// one (AVX2, AVX-512), else two halves.
+template <class Arch>
+using BoxArch = std::conditional_t<(xsimd::batch<float, Arch>::size >= 8), xsimd::avx2, Arch>;
+
+/// x rounded to float and moved outward by 2^−22 relative: at least x (up) or at most x
+/// (down) for finite x, without nextafter (this runs once per ray and per leaf hit).
+inline float float_up(double x) noexcept {
+    const float f = float(x);
+    return f + std::fabs(f) * 0x1p-22f;
+}
+inline float float_down(double x) noexcept {
+    const float f = float(x);
+    return f - std::fabs(f) * 0x1p-22f;
+}
+
+/// One ray in the boxes' float space. Double directions beyond 2^±60 are scaled by 2^−e
+/// first (exact) so that their float reciprocals stay finite; then t_box = t·2^e. The origin
+/// is shifted by ±pad per slab side, the pad grown by 2^−22 relative so that rounding the
+/// shifted origin to float cannot undo it.
+struct BoxRay {
+    float o_lo[3], o_hi[3];  ///< tested against lower planes / upper planes
+    float inv[3];
+    int near[3];             ///< index of the near plane per axis (0..2 lower, 3..5 upper)
+    double to_box;           ///< 2^e
+    bool all;                ///< the pad is not finite: visit every leaf
+};
+
+template <class T>
+BoxRay box_ray(const T o[3], const T d[3], double pad) noexcept {
+    BoxRay b{};
+    b.to_box = 1;
+    int e = 0;
+    if constexpr (sizeof(T) > sizeof(float)) {
+        const double m = std::fmax(std::fabs(d[0]), std::fmax(std::fabs(d[1]), std::fabs(d[2])));
+        if (!(m >= 0x1p-60 && m <= 0x1p60)) e = std::ilogb(m), b.to_box = std::ldexp(1.0, e);
+    }
+    b.all = !(pad <= 1e38);
+    for (int a = 0; a < 3; ++a) {
+        const double db = e == 0 ? double(d[a]) : std::ldexp(double(d[a]), -e);
+        const double grown = pad + 0x1p-22 * (std::fabs(double(o[a])) + pad);
+        b.inv[a] = 1.0f / float(db);  // float(±0) = ±0: ±inf, the sign by the direction's
+        b.o_lo[a] = float(double(o[a]) + grown);
+        b.o_hi[a] = float(double(o[a]) - grown);
+        b.near[a] = std::signbit(db) ? a + 3 : a;
+    }
+    return b;
+}
+
+/// The box-space ray of one query ray: origin `o` (caller's units), direction `d` (the lane's,
+/// after rescale_lanes), each box widened by the pad of the bound above.
+template <class T, unsigned F>
+inline BoxRay query_box_ray(const Bvh& bvh, const T o[3], const T d[3]) noexcept {
+    const double uf = 0x1p-24, ut = std::numeric_limits<T>::epsilon() / 2;
+    const double reach = std::fabs(double(o[0])) + std::fabs(double(o[1])) + std::fabs(double(o[2])) + bvh.extent;
+    double pad = (8 * uf + 64 * ut) * reach;
+    if constexpr ((F & kTextbook) != 0) pad += 64 * ut * reach * (reach / bvh.min_radius);
+    return box_ray(o, d, pad);
+}
+
+/// Lane l of `m` as bit l (movemask where the ISA has it).
+template <class A>
+inline unsigned lane_bits(xsimd::batch_bool<float, A> m) noexcept {
+    if constexpr (std::is_same_v<A, xsimd::avx2>) {
+        return unsigned(_mm256_movemask_ps(m));
+    } else if constexpr (std::is_base_of_v<xsimd::sse2, A>) {
+        return unsigned(_mm_movemask_ps(m));
+    } else {
+        return Simd<float, A>::bits(m);
+    }
+}
+
+/// The verdict on children [k, k + N) from their slab entry `lo` and exit `hi`: the exit is
+/// widened by 1 + 2γ₃ (Ize 2013); a child is kept (its bit set, shifted by k) iff entry <= exit,
+/// entry <= best and exit > tmin. The entries go to `t_near + k`.
+template <class Arch>
+inline unsigned slab_verdict(xsimd::batch<float, BoxArch<Arch>> lo, xsimd::batch<float, BoxArch<Arch>> hi,
+                             float tmin_box, float best_box, float* t_near, int k) noexcept {
+    using F = xsimd::batch<float, BoxArch<Arch>>;
+    constexpr float widen = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
+    const F far = hi * F(widen);
+    const auto keep = (lo <= far) & (lo <= F(best_box)) & (far > F(tmin_box));
+    lo.store_aligned(t_near + k);
+    return lane_bits<BoxArch<Arch>>(keep) << k;
+}
+
+/// Bit c set iff child c of `nd` may hold a hit with tmin < t <= best; `t_near` gets the
+/// entry distances (box units).
+template <class Arch>
+inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, float best_box,
+                          float* t_near) noexcept {
+    using F = xsimd::batch<float, BoxArch<Arch>>;
+    constexpr int N = int(F::size);
+    unsigned bits = 0;
+    for (int k = 0; k < kBvhWidth; k += N) {
+        F lo = F(-INFINITY), hi = F(INFINITY);
+        for (int a = 0; a < 3; ++a) {
+            const int np = r.near[a], fp = np < 3 ? a + 3 : a;
+            const F tn = (F::load_aligned(nd.box[np] + k) - F(np < 3 ? r.o_lo[a] : r.o_hi[a])) * F(r.inv[a]);
+            const F tf = (F::load_aligned(nd.box[fp] + k) - F(fp < 3 ? r.o_lo[a] : r.o_hi[a])) * F(r.inv[a]);
+            lo = xsimd::max(tn, lo);  // a NaN tn is dropped (max returns its second operand)
+            hi = xsimd::min(tf, hi);
+        }
+        bits |= slab_verdict<Arch>(lo, hi, tmin_box, best_box, t_near, k);
+    }
+    return bits;
+}
+
+/// The nearest hit (or, `AnyHit`, whether any) of the one ray broadcast in `r` over the BVH's
+/// spheres. `best_t`/`best_id` start at (tmax, −1); t stays in r's (rescaled) units.
+template <class T, class Arch, unsigned F, bool Ortho, bool AnyHit>
+bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r, const BoxRay& br, T tmin,
+             T& best_t, std::int32_t& best_id) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    constexpr int W = S::W;
+    struct Entry { std::uint32_t first, count; float t; };
+    Entry stack[512];
+    int top = 0;
+    stack[top++] = {0, 0, -INFINITY};
+    const float tmin_box = float_down(double(tmin) * br.to_box);
+    float best_box = float_up(double(best_t) * br.to_box);
+    while (top > 0) {
+        const Entry e = stack[--top];
+        if (e.t > best_box) continue;
+        if (e.count > 0) {
+            for (std::uint32_t i = e.first; i < e.first + e.count; i += W) {
+                typename S::M ok;
+                const B t = sphere_solve<T, Arch, F, Ortho>(r, B::load_unaligned(sp.cx + i), B::load_unaligned(sp.cy + i),
+                                                            B::load_unaligned(sp.cz + i), B::load_unaligned(sp.r2 + i), ok);
+                if (xsimd::none(ok)) continue;
+                if constexpr (AnyHit) {
+                    if (xsimd::any(ok & (t < B(best_t)))) return true;
+                } else {
+                    ok = ok & (t <= B(best_t));  // only nearer roots or ties can change the answer
+                    if (xsimd::none(ok)) continue;
+                    alignas(64) T ts[W];
+                    alignas(64) std::int32_t ids[W];
+                    xsimd::select(ok, t, S::inf()).store_aligned(ts);
+                    store_ids<T, Arch>(B::load_unaligned(sp.id + i), ids);
+                    for (unsigned bits = S::bits(ok); bits != 0; bits &= bits - 1) {  // candidate lanes only
+                        const int l = __builtin_ctz(bits);
+                        if (ts[l] < best_t || (ts[l] == best_t && ids[l] < best_id)) best_t = ts[l], best_id = ids[l];
+                    }
+                    best_box = float_up(double(best_t) * br.to_box);
+                }
+            }
+            continue;
+        }
+        const BvhNode& nd = bvh.nodes[e.first];
+        alignas(64) float tn[kBvhWidth];
+        unsigned bits = br.all ? 0xFFu : node_hits<Arch>(nd, br, tmin_box, best_box, tn);
+        if (br.all)
+            for (float& v : tn) v = -INFINITY;
+        // Push far to near so the nearest child is popped first (insertion into the stack top).
+        const int base = top;
+        for (; bits != 0; bits &= bits - 1) {
+            const int c = __builtin_ctz(bits);
+            Entry x{nd.first[c], nd.count[c], tn[c]};
+            if (x.count == 0 && nd.box[0][c] == INFINITY) continue;  // empty slot
+            int j = top++;
+            while (j > base && stack[j - 1].t < x.t) stack[j] = stack[j - 1], --j;
+            stack[j] = x;
+        }
+    }
+    return false;
+}
+
+/// Lane 0 of a vector (the single-ray queries broadcast one ray to every lane).
+template <class T, class Arch>
+inline T lane0(typename Simd<T, Arch>::B v) noexcept {
+    alignas(64) T a[Simd<T, Arch>::W];
+    v.store_aligned(a);
+    return a[0];
+}
+
+/// One ray's query over a BVH scene: spheres through the tree, then the planes. Nearest: t
+/// (caller's units, +inf on a miss) and id; AnyHit: returns whether the ray is occluded.
+template <class T, class Arch, unsigned F, bool Ortho, bool AnyHit>
+bool bvh_query(const SceneView<T>& s, const T o[3], const T d[3], T tmin, T tmax, T& t_out,
+               std::int32_t& id_out) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    t_out = std::numeric_limits<T>::infinity(), id_out = -1;
+    const RayLanes<T, Arch> r = make_lanes<T, Arch>(B(o[0]), B(o[1]), B(o[2]), B(d[0]), B(d[1]), B(d[2]),
+                                                    S::lanes(~0u, 0), B(tmin), B(tmax));
+    if (xsimd::none(r.valid)) return false;
+    const Bvh& bvh = *s.bvh;
+    const T lo = lane0<T, Arch>(r.eps), hi = lane0<T, Arch>(r.tmax);
+    T best = hi;
+    std::int32_t id = -1;
+    if ((F & kSpheres) != 0 && !bvh.nodes.empty()) {
+        const T dr[3] = {lane0<T, Arch>(r.dx), lane0<T, Arch>(r.dy), lane0<T, Arch>(r.dz)};
+        const BoxRay br = query_box_ray<T, F>(bvh, o, dr);
+        if (bvh_ray<T, Arch, F, Ortho, AnyHit>(s.spheres, bvh, r, br, lo, best, id)) return true;
+    }
+    if constexpr ((F & kPlanes) != 0) {
+        Gather<T, Arch, AnyHit> g{B(best), B(encode_id<T>(id)), S::none()};
+        if constexpr (AnyHit) g.t = r.tmax;
+        planes_nearest<T, Arch, false, AnyHit>(s.planes, r, g);
+        if constexpr (AnyHit) return xsimd::any(g.hit);
+        alignas(64) std::int32_t ids[S::W];
+        store_ids<T, Arch>(g.id, ids);
+        best = lane0<T, Arch>(g.t), id = ids[0];
+    }
+    if constexpr (!AnyHit) {
+        if (best < hi) t_out = r.scaled ? best * lane0<T, Arch>(r.t_scale) : best, id_out = id;
+    }
+    return false;
+}
+
+}  // namespace
+}  // namespace lanecast::detail

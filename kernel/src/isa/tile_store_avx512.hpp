@@ -1,0 +1,32 @@
+#pragma once
+// AVX-512 display-byte store for the tile kernel: the 16 pixels of a full 2×8 vector with one
+// gather from the 4-byte palette, one byte shuffle per 128-bit lane (4 pixels → 12 bytes) and
+// four masked 12-byte stores, instead of 16 scalar copies. Included by isa_avx512.cpp only.
+#include "render/tile_kernel.hpp"
+
+#include <immintrin.h>
+
+namespace lanecast::detail {
+namespace {
+
+template <>
+struct WideByteStore<xsimd::avx512bw> {
+    static constexpr bool available = true;
+    /// ids: 16 lane ids (−1 = miss), row-major 2×8; row0/row1: the two rows' first byte.
+    static void two_rows(const std::uint8_t* palette, const std::int32_t* ids, std::uint8_t* row0,
+                         std::uint8_t* row1) noexcept {
+        const __m512i idx = _mm512_add_epi32(_mm512_load_si512(ids), _mm512_set1_epi32(1));
+        const __m512i px = _mm512_i32gather_epi32(idx, palette, 4);
+        const __m512i pack = _mm512_broadcast_i32x4(
+            _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -128, -128, -128, -128));
+        const __m512i rgb = _mm512_shuffle_epi8(px, pack);
+        constexpr __mmask16 k12 = 0x0FFF;
+        _mm_mask_storeu_epi8(row0, k12, _mm512_castsi512_si128(rgb));
+        _mm_mask_storeu_epi8(row0 + 12, k12, _mm512_extracti32x4_epi32(rgb, 1));
+        _mm_mask_storeu_epi8(row1, k12, _mm512_extracti32x4_epi32(rgb, 2));
+        _mm_mask_storeu_epi8(row1 + 12, k12, _mm512_extracti32x4_epi32(rgb, 3));
+    }
+};
+
+}  // namespace
+}  // namespace lanecast::detail

@@ -1,0 +1,17 @@
+#pragma once
+// Where a render's hit pass writes (both cameras, docs/design.md §10, §13).
+#include <cstdint>
+
+namespace lanecast::detail {
+
+/// Where the hit pass writes, per pixel (row 0 = bottom): t and id, and/or display bytes
+/// (rgb8, PNG row order) taken from palette8 (4-byte entries per id + 1, the 4th padding).
+/// Null targets are skipped.
+struct HitTargets {
+    double* t;
+    std::int32_t* id;
+    const std::uint8_t* palette8;
+    std::uint8_t* rgb8;
+};
+
+}  // namespace lanecast::detail

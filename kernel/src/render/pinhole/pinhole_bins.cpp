@@ -1,0 +1,228 @@
+#include "render/pinhole/pinhole_bins.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+
+namespace lanecast::detail {
+
+namespace {
+
+int floor_clamped(double x, int lo, int hi) noexcept {
+    if (!(x > lo)) return lo;
+    if (!(x < hi)) return hi;
+    const int i = int(x);
+    return double(i) > x ? i - 1 : i;
+}
+
+// The view-plane interval [lo, hi] of lines from the eye through a circle of radius R at
+// lateral offset p and depth z > R (camera coordinates, view plane at distance d): the lines
+// X/d = slope with |d·p − X·z| ≤ R·√(d² + X²), i.e. the roots of X²(z² − R²) − 2dpzX + d²(p² − R²).
+// `den` = z² − R² and `k` = d / den are shared by the u and v intervals.
+void projected_interval(double p, double z, double R, double den, double k, double& lo, double& hi) noexcept {
+    const double mid = k * p * z;
+    const double half = k * R * std::sqrt(p * p + den);
+    lo = mid - half, hi = mid + half;
+}
+
+// Which tiles sphere (f, r) can reach. A sphere crossing the eye's plane (|z| ≤ R) may project
+// anywhere: every tile. One entirely behind it (z < −R) cannot be hit (t > epsilon ≥ 0 and
+// every ray moves forward, D·(−w) = d > 0). R widens r by 32u(|f| + r), which covers the
+// rounding of the rays (directions within a few u), of f, and of Δ = r² − |g|² (the packet
+// solve's Δ ≥ 0 implies the exact miss distance is below r + ~6u|f|); the columns and rows are
+// widened by a further pixel. Rows are kept as pixel rows for the kernel's per-vector test.
+TileRect sphere_rect(double fx, double fy, double fz, double len, double r, double u, const Frame3& fr,
+                     const PinholeCamera& cam, const ViewPlane& vp) noexcept {
+    const double R = r + 32 * u * (len + r);
+    // Centre relative to the eye: −f; camera coordinates (u, v, depth along −w).
+    const double pu = -(fx * fr.u.x + fy * fr.u.y + fz * fr.u.z);
+    const double pv = -(fx * fr.v.x + fy * fr.v.y + fz * fr.v.z);
+    const double z = fx * fr.w.x + fy * fr.w.y + fz * fr.w.z;
+    const TileRect none{0, -1, 0, -1, 0, -1};
+    if (z < -R) return none;
+    int c0 = 0, c1 = vp.hres - 1, r0 = 0, r1 = vp.vres - 1;
+    if (z > R) {
+        // Pixels per view-plane unit (z / s); its rounding is far inside the pixel of margin.
+        const double per = cam.zoom / vp.pixel_size, hc = 0.5 * vp.hres - 0.5, vc = 0.5 * vp.vres - 0.5;
+        const double den = z * z - R * R, k = cam.distance / den;
+        double xlo, xhi, ylo, yhi;
+        projected_interval(pu, z, R, den, k, xlo, xhi);
+        projected_interval(pv, z, R, den, k, ylo, yhi);
+        c0 = floor_clamped(xlo * per + hc, -1, vp.hres) - 1, c1 = floor_clamped(xhi * per + hc, -1, vp.hres) + 2;
+        r0 = floor_clamped(ylo * per + vc, -1, vp.vres) - 1, r1 = floor_clamped(yhi * per + vc, -1, vp.vres) + 2;
+        c0 = std::max(c0, 0), r0 = std::max(r0, 0), c1 = std::min(c1, vp.hres - 1), r1 = std::min(r1, vp.vres - 1);
+        if (c0 > c1 || r0 > r1) return none;
+    }
+    return {c0 / kPinTileCols, c1 / kPinTileCols, r0 / kPinTileRows, r1 / kPinTileRows, r0, r1};
+}
+
+// No computed root of the sphere lies below this (docs/design.md §6's stable solve on unit-length
+// directions, |D| ≤ 1 + 2u): the near root is c/q ≥ (|f|² − r² − 4u(|f|² + r²)) / (|d|(|f| + r)(1 + ku))
+// ≥ ((|f| − r) − 4u(|f| + r)) / (1 + ku), and a far root is never below the near one. The
+// margins 16u below are four times those terms. Rounded down to float for the sort.
+float root_floor(double len, double r, double u) noexcept {
+    const double low = ((len - r) - 16 * u * (len + r)) * (1 - 16 * u);
+    return low < 0 ? -std::numeric_limits<float>::infinity() : float_below(low);
+}
+
+// Stable counting sort of the visible spheres into 4096 depth buckets of their keys (a bucket
+// index is monotone in the key); each bucket's smallest key then stands for all of its entries,
+// so the bounds are non-decreasing in the order and below every entry's own bound. On `team`
+// threads, each counting and placing a contiguous chunk of the ids: a bucket lists chunk 0's
+// spheres, then chunk 1's, ..., i.e. ascending ids as on one thread.
+template <class T>
+void depth_order(PinholeWork<T>& w, std::size_t n, int team) {
+    constexpr std::uint32_t kBuckets = 4096;
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    auto visible = [&](std::size_t i) { return w.by_id[i].rect.tx0 <= w.by_id[i].rect.tx1; };
+    float lo = inf, hi = -inf;
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1) reduction(min : lo) reduction(max : hi)
+    for (std::ptrdiff_t k = 0; k < count; ++k)
+        if (visible(std::size_t(k)) && std::isfinite(w.key[std::size_t(k)])) lo = std::min(lo, w.key[std::size_t(k)]), hi = std::max(hi, w.key[std::size_t(k)]);
+    const double scale = hi > lo ? (kBuckets - 1) / (double(hi) - double(lo)) : 0.0;
+    auto bucket = [&](float k) -> std::uint32_t {
+        if (!std::isfinite(k)) return 0;  // −inf: spheres around the eye come first
+        return std::min<std::uint32_t>(std::uint32_t((double(k) - double(lo)) * scale), kBuckets - 1);
+    };
+    w.count.assign(std::size_t(team) * kBuckets, 0);
+    w.bucket_low.assign(std::size_t(team) * kBuckets, inf);
+#pragma omp parallel for schedule(static, 1) num_threads(team) if (team > 1)
+    for (int c = 0; c < team; ++c) {
+        std::uint32_t* const tally = w.count.data() + std::size_t(c) * kBuckets;
+        float* const low = w.bucket_low.data() + std::size_t(c) * kBuckets;
+        for (auto [i, end] = chunk_of(n, team, c); i < end; ++i) {
+            if (!visible(i)) continue;
+            const std::uint32_t b = bucket(w.key[i]);
+            ++tally[b], low[b] = std::min(low[b], w.key[i]);
+        }
+    }
+    // Each chunk's first slot per bucket (bucket-major, chunks in order); chunk 0's lows become
+    // the buckets' lows over every chunk.
+    std::uint32_t total = 0;
+    for (std::uint32_t b = 0; b < kBuckets; ++b)
+        for (int c = 0; c < team; ++c) {
+            std::uint32_t& slot = w.count[std::size_t(c) * kBuckets + b];
+            const std::uint32_t here = slot;
+            slot = total, total += here;
+            w.bucket_low[b] = std::min(w.bucket_low[b], w.bucket_low[std::size_t(c) * kBuckets + b]);
+        }
+    w.order.resize(total);
+#pragma omp parallel for schedule(static, 1) num_threads(team) if (team > 1)
+    for (int c = 0; c < team; ++c) {
+        std::uint32_t* const next = w.count.data() + std::size_t(c) * kBuckets;
+        for (auto [i, end] = chunk_of(n, team, c); i < end; ++i) {
+            if (!visible(i)) continue;
+            const std::uint32_t b = bucket(w.key[i]);
+            w.order[next[b]++] = std::uint32_t(i);
+            w.key[i] = w.bucket_low[b];  // from here on the key is the bucket's bound
+        }
+    }
+}
+
+}  // namespace
+
+template <class T>
+void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeCamera& cam, const ViewPlane& vp,
+                          const PinholeBasis<T>& b, int nx, int ny, bool binning, int threads) {
+    const int cols = nx * kPinTileCols, rows = ny * kPinTileRows;
+    w.xs.resize(std::size_t(cols)), w.ys.resize(std::size_t(rows));
+    for (int c = 0; c < cols; ++c) w.xs[std::size_t(c)] = b.x_of(c);
+    for (int r = 0; r < rows; ++r) w.ys[std::size_t(r)] = b.y_of(r);
+    const std::size_t n = a.view.spheres.n;  // may include padding that never hits (r² = −inf)
+    const int team = n >= kParallelBinFrom ? std::max(threads, 1) : 1;
+    if (!binning) {
+        w.fx.resize(n), w.fy.resize(n), w.fz.resize(n), w.c.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const T fx = b.ex - a.cx[i], fy = b.ey - a.cy[i], fz = b.ez - a.cz[i];
+            w.fx[i] = fx, w.fy[i] = fy, w.fz[i] = fz;
+            w.c[i] = (fx * fx + fy * fy + fz * fz) - a.r2[i];
+        }
+        return;
+    }
+    const Frame3 fr = pinhole_frame(cam);
+    const double u = std::numeric_limits<T>::epsilon();
+    w.by_id.resize(n), w.key.resize(n);
+    const std::ptrdiff_t count = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const std::size_t i = std::size_t(k);
+        const T fx = b.ex - a.cx[i], fy = b.ey - a.cy[i], fz = b.ez - a.cz[i];
+        const bool real = a.r2[i] > T(0);  // the padding sphere is never listed
+        const double dx = fx, dy = fy, dz = fz, r = a.r[i];
+        const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const TileRect none{0, -1, 0, -1, 0, -1};
+        w.by_id[i] = PinholeEntry<T>{fx, fy, fz, (fx * fx + fy * fy + fz * fz) - a.r2[i], a.r2[i], T(0), a.sid[i],
+                                     real ? sphere_rect(dx, dy, dz, len, r, u, fr, cam, vp) : none};
+        w.key[i] = real ? root_floor(len, r, u) : 0.0f;
+    }
+    depth_order(w, n, team);
+    // The tile rows' lists, by counting sorts that keep the depth order (bins.hpp's scheme):
+    // each chunk of the order gathers its entries (one scattered read per sphere) and counts
+    // them per tile and per tile row, then sends them to their rows' lists (a few sequential
+    // streams). A list holds chunk 0's entries, then chunk 1's, ...: the depth order itself.
+    const std::size_t tiles = std::size_t(nx) * std::size_t(ny), rows_n = std::size_t(ny), listed = w.order.size();
+    const int chunks = listed >= kParallelBinFrom ? team : 1;
+    auto chunk = [&](int c) { return chunk_of(listed, chunks, c); };
+    w.entry.resize(listed);
+    w.tile_count.assign(std::size_t(chunks) * tiles, 0), w.row_cursor.assign(std::size_t(chunks) * rows_n, 0);
+#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
+    for (int c = 0; c < chunks; ++c) {
+        std::uint32_t* const tally = w.tile_count.data() + std::size_t(c) * tiles;
+        std::uint32_t* const row_tally = w.row_cursor.data() + std::size_t(c) * rows_n;
+        for (auto [j, end] = chunk(c); j < end; ++j) {
+            const std::uint32_t i = w.order[j];
+            PinholeEntry<T>& e = w.entry[j];
+            e = w.by_id[i], e.lower = T(w.key[i]);
+            for (int ty = e.rect.ty0; ty <= e.rect.ty1; ++ty) {
+                ++row_tally[ty];
+                for (int tx = e.rect.tx0; tx <= e.rect.tx1; ++tx) ++tally[std::size_t(ty) * std::size_t(nx) + std::size_t(tx)];
+            }
+        }
+    }
+    w.tile_start.resize(tiles + 1), w.row_start.resize(rows_n + 1);
+    const std::size_t row_max = tile_starts(w.tile_count, chunks, std::size_t(nx), w.tile_start);
+    const std::uint32_t in_rows = row_cursors(w.row_cursor, chunks, rows_n, w.row_start);
+    w.row_entry.resize(in_rows);
+#pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
+    for (int c = 0; c < chunks; ++c) {
+        std::uint32_t* const next = w.row_cursor.data() + std::size_t(c) * rows_n;
+        for (auto [j, end] = chunk(c); j < end; ++j)
+            for (int ty = w.entry[j].rect.ty0; ty <= w.entry[j].rect.ty1; ++ty) w.row_entry[next[ty]++] = w.entry[j];
+    }
+    // The render threads' row buffers, allocated here: nothing allocates inside the render loop.
+    w.rows.resize(std::size_t(std::max(threads, 1)));
+    for (PinholeTiled<T>& t : w.rows) {
+        t.start.resize(std::size_t(nx) + 1);
+        for (auto* v : {&t.fx, &t.fy, &t.fz, &t.c, &t.r2, &t.lower, &t.id}) v->resize(row_max);
+        t.row0.resize(row_max), t.row1.resize(row_max);
+    }
+}
+
+template <class T>
+void fill_pinhole_row(const PinholeWork<T>& w, int nx, int ty, PinholeTiled<T>& out) noexcept {
+    const std::size_t k0 = std::size_t(ty) * std::size_t(nx);
+    std::uint32_t* const fill = out.start.data();  // cursors first, then each tile's end = the next one's start
+    for (std::size_t tx = 0; tx < std::size_t(nx); ++tx) fill[tx] = w.tile_start[k0 + tx] - w.tile_start[k0];
+    for (std::uint32_t j = w.row_start[std::size_t(ty)]; j < w.row_start[std::size_t(ty) + 1]; ++j) {
+        const PinholeEntry<T>& d = w.row_entry[j];
+        for (int tx = d.rect.tx0; tx <= d.rect.tx1; ++tx) {
+            const std::uint32_t e = fill[tx]++;
+            out.fx[e] = d.fx, out.fy[e] = d.fy, out.fz[e] = d.fz, out.c[e] = d.c, out.r2[e] = d.r2;
+            out.lower[e] = d.lower, out.id[e] = d.id, out.row0[e] = d.rect.row0, out.row1[e] = d.rect.row1;
+        }
+    }
+    for (std::size_t tx = std::size_t(nx); tx-- > 0;) out.start[tx + 1] = out.start[tx];
+    out.start[0] = 0;
+}
+
+template void prepare_pinhole_view<float>(PinholeWork<float>&, const SoaArrays<float>&, const PinholeCamera&,
+                                          const ViewPlane&, const PinholeBasis<float>&, int, int, bool, int);
+template void prepare_pinhole_view<double>(PinholeWork<double>&, const SoaArrays<double>&, const PinholeCamera&,
+                                           const ViewPlane&, const PinholeBasis<double>&, int, int, bool, int);
+template void fill_pinhole_row<float>(const PinholeWork<float>&, int, int, PinholeTiled<float>&) noexcept;
+template void fill_pinhole_row<double>(const PinholeWork<double>&, int, int, PinholeTiled<double>&) noexcept;
+
+}  // namespace lanecast::detail

@@ -1,0 +1,111 @@
+#pragma once
+// The pinhole renderer's inner loop: one 8-column tile of rays from the eye. A vector covers W
+// pixels (2 rows × 8 columns for 16-lane float on AVX-512). Each vector's directions are formed
+// in T exactly as pinhole_ray forms them, and each sphere is solved with the stable formulation
+// of intersect_sphere.hpp — the same operations in the same order — with f = e − c and
+// c = |f|² − r² read from the per-view arrays instead of recomputed: the answers are the packet
+// path's bit for bit. Binned tiles are front to back: the loop stops once every lane's hit is
+// nearer than the next sphere's lower bound. Planes are tested after the spheres.
+#include "render/pinhole/pinhole_tile.hpp"
+#include "render/tile_kernel.hpp"
+
+namespace lanecast::detail {
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
+
+/// sphere_stable (intersect_sphere.hpp) with the eye-only terms hoisted: fx, fy, fz = e − c and
+/// c = |f|² − r² are the values that function computes from r.ox = e, given here per view.
+template <class T, class Arch>
+inline typename Simd<T, Arch>::B pinhole_sphere(const RayLanes<T, Arch>& r, T fx_s, T fy_s, T fz_s, T c_s, T r2_s,
+                                                typename Simd<T, Arch>::M& ok) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    const B fx(fx_s), fy(fy_s), fz(fz_s);
+    const B bp = -(fx * r.dx + fy * r.dy + fz * r.dz);
+    const B k = bp * r.inv_a;
+    const B gx = fx + k * r.dx, gy = fy + k * r.dy, gz = fz + k * r.dz;
+    const B delta = B(r2_s) - (gx * gx + gy * gy + gz * gz);
+    ok = r.valid & (delta >= B(T(0)));
+    if (xsimd::none(ok)) return B(T(0));
+    const B sq = r.sqrt_a * xsimd::sqrt(delta);
+    const auto ahead = bp > B(T(0));
+    const B q = bp + xsimd::select(ahead, sq, -sq);
+    const B t_cq = B(c_s) / q;
+    const B t_qa = q * r.inv_a;
+    return S::choose_root(xsimd::select(ahead, t_cq, t_qa), xsimd::select(ahead, t_qa, t_cq), r.eps, ok);
+}
+
+template <class T, class Arch, bool Planes, bool Binned>
+void pinhole_tile_kernel(const PinholeTile<T>& tl) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    using M = typename S::M;
+    // Lanes per vector; columns and rows per vector; vectors per tile row; all lanes.
+    constexpr int W = S::W, BW = W >= 8 ? 8 : W, BH = W / BW, NSUB = 8 / BW;
+    constexpr unsigned kFull = (1u << W) - 1u;
+    const B ex(tl.ex), ey(tl.ey), ez(tl.ez);
+    OrthoTile<T> out{};
+    out.hres = tl.hres, out.vres = tl.vres, out.c0 = tl.c0, out.r0 = tl.r0;
+    out.t_out = tl.t_out, out.id_out = tl.id_out, out.palette8 = tl.palette8, out.rgb8_out = tl.rgb8_out;
+
+    B xv[NSUB];
+    unsigned colbits[NSUB];
+    tile_columns<T, Arch>(tl.xs, tl.c0, tl.w, xv, colbits);
+    const M upper = S::lanes(BH > 1 ? ~0u << BW : 0u, 0);
+    const M all = S::lanes(~0u, 0);
+    for (int r = 0; r < tl.h; r += BH) {
+        const bool second_row = BH > 1 && r + 1 < tl.h;
+        const B yv = BH > 1 ? xsimd::select(upper, B(tl.ys[tl.r0 + r + 1]), B(tl.ys[tl.r0 + r])) : B(tl.ys[tl.r0 + r]);
+        const unsigned rowbits = BH == 1 || second_row ? ~0u : (1u << BW) - 1u;
+        const int row_lo = tl.r0 + r, row_hi = row_lo + BH - 1;
+        for (int k = 0; k < NSUB; ++k) {
+            const unsigned bits = colbits[k] & rowbits & kFull;
+            const bool full = bits == kFull;
+            const M active = full ? all : S::lanes(bits, 0);
+            // D = (x u + y v) − d w, normalized by 1/√(D·D): pinhole_ray's operations.
+            const B dx = (xv[k] * B(tl.ux) + yv * B(tl.vx)) - B(tl.dwx);
+            const B dy = (xv[k] * B(tl.uy) + yv * B(tl.vy)) - B(tl.dwy);
+            const B dz = (xv[k] * B(tl.uz) + yv * B(tl.vz)) - B(tl.dwz);
+            const B inv = B(T(1)) / xsimd::sqrt((dx * dx + dy * dy) + dz * dz);
+            const RayLanes<T, Arch> ray =
+                make_lanes<T, Arch>(ex, ey, ez, dx * inv, dy * inv, dz * inv, active, B(tl.epsilon), S::inf());
+            // Inactive lanes start at −inf: they never commit and never hold up the early exit.
+            B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = S::no_id();
+            for (std::size_t i = 0; i < tl.ns; ++i) {
+                if constexpr (Binned) {
+                    if (xsimd::all(best_t < B(tl.lower[i]))) break;
+                    if (row_hi < tl.row0[i] || row_lo > tl.row1[i]) continue;
+                }
+                M ok;
+                const B t = pinhole_sphere<T, Arch>(ray, tl.fx[i], tl.fy[i], tl.fz[i], tl.c[i], tl.r2[i], ok);
+                if (xsimd::none(ok)) continue;
+                S::template commit<true>(ok, t, B(tl.id[i]), best_t, best_id);
+            }
+            if constexpr (Planes) {
+                Gather<T, Arch, false> g{best_t, best_id, active};
+                planes_nearest<T, Arch>(tl.planes, ray, g);
+                best_t = g.t, best_id = g.id;
+            }
+            store_block<T, Arch>(out, r, k * BW, bits, unscaled(ray, best_t), best_id);
+        }
+    }
+}
+
+template <class T, class Arch>
+void fill_pinhole(PinholeTileFn<T> (&k)[2][2]) noexcept {
+    k[0][0] = &pinhole_tile_kernel<T, Arch, false, false>;
+    k[0][1] = &pinhole_tile_kernel<T, Arch, false, true>;
+    k[1][0] = &pinhole_tile_kernel<T, Arch, true, false>;
+    k[1][1] = &pinhole_tile_kernel<T, Arch, true, true>;
+}
+
+template <class Arch>
+PinholeKernels make_pinhole_kernels() noexcept {
+    PinholeKernels k{};
+    fill_pinhole<float, Arch>(k.f32);
+    fill_pinhole<double, Arch>(k.f64);
+    return k;
+}
+
+}  // namespace
+}  // namespace lanecast::detail
