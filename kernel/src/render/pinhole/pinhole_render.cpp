@@ -14,11 +14,23 @@ namespace lanecast::detail {
 
 namespace {
 
-// The scene's ISA was checked against the CPU at build; the tables only hold function pointers.
+// The scene's ISA was checked against the CPU at build. Only that ISA's table is filled: the
+// filling code is compiled for its ISA too, so AVX-512's would fault on an AVX2 machine.
 const PinholeKernels& pinhole_kernels(Isa isa) noexcept {
-    static const PinholeKernels sse = pinhole_kernels_sse42(), avx2 = pinhole_kernels_avx2(),
-                                avx512 = pinhole_kernels_avx512();
-    return isa == Isa::avx512 ? avx512 : isa == Isa::avx2 ? avx2 : sse;
+    switch (isa) {
+        case Isa::avx512: {
+            static const PinholeKernels k = pinhole_kernels_avx512();
+            return k;
+        }
+        case Isa::avx2: {
+            static const PinholeKernels k = pinhole_kernels_avx2();
+            return k;
+        }
+        default: {
+            static const PinholeKernels k = pinhole_kernels_sse42();
+            return k;
+        }
+    }
 }
 
 template <class T>
