@@ -1,7 +1,7 @@
 # lanecast_bench: Google Benchmark program, kernel vs scalar_ref vs Embree 3 (docs/design.md §9).
 # Its tables and figures: bench/plots.py.
 if(NOT TARGET lanecast::scenefile)
-  message(STATUS "lanecast_bench: lanecast::scenefile (examples/) is not built; skipping bench/perf")
+  message(STATUS "lanecast_bench: lanecast::scenefile (scenefile/) is not built; skipping bench/perf")
   return()
 endif()
 
