@@ -2,21 +2,10 @@ find_package(xsimd REQUIRED)
 include(GNUInstallDirs)
 find_package(OpenMP REQUIRED)
 
-# The SIMD kernels are compiled once per ISA (runtime dispatch picks one per scene).
-# Those files hold only ISA-namespaced templates, so no inline function compiled for a
-# wide ISA can be picked by the linker for baseline code.
-set(lanecast_isa_sources
-  src/isa/isa_sse42.cpp
-  src/isa/isa_avx2.cpp
-  src/isa/isa_avx512.cpp
-  src/isa/pinhole_isa_sse42.cpp
-  src/isa/pinhole_isa_avx2.cpp
-  src/isa/pinhole_isa_avx512.cpp)
-set_source_files_properties(src/isa/isa_sse42.cpp src/isa/pinhole_isa_sse42.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2;-mpopcnt")
-set_source_files_properties(src/isa/isa_avx2.cpp src/isa/pinhole_isa_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
-# -Wno-(maybe-)uninitialized: GCC 12 false positives inside its own avx512fintrin.h.
-set_source_files_properties(src/isa/isa_avx512.cpp src/isa/pinhole_isa_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx2;-mpopcnt;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>")
+# The SIMD kernels are compiled once per ISA (runtime dispatch picks one per scene), for the
+# ISAs in LANECAST_ISAS (isa.cmake). Those files hold only ISA-namespaced templates, so no
+# inline function compiled for a wide ISA can be picked by the linker for baseline code.
+include(isa.cmake)
 
 # One folder a layer (docs/design.md, Architecture): common/ (lanes, ids, status), scene/ (the SoA store),
 # isa/ (the per-ISA tables and the run-time pick), geometry/ (the solves), query/ (packet and
@@ -63,7 +52,7 @@ generate_export_header(lanecast_kernel BASE_NAME lanecast EXPORT_MACRO_NAME LANE
   EXPORT_FILE_NAME ${lanecast_generated_include}/lanecast/export.hpp)
 configure_file(version.hpp.in ${lanecast_generated_include}/lanecast/version.hpp @ONLY)
 # Internal headers are included by their layer, "bvh/bvh.hpp", from src/.
-target_include_directories(lanecast_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(lanecast_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${lanecast_generated_src})
 target_include_directories(lanecast_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${lanecast_generated_include}>

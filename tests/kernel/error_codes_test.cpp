@@ -7,6 +7,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -102,9 +103,10 @@ TEST(ErrorCodes, UnsupportedIsaFromTheEnvironment) {
 
 TEST(ErrorCodes, UnsupportedIsaForcedOnACpuWithoutIt) {
     const auto have = lanecast::supported_isas();
-    if (have.size() == 3) GTEST_SKIP() << "this CPU runs every ISA the kernel is compiled for";
-    const lanecast::Isa missing = have.size() == 2 ? lanecast::Isa::avx512 : lanecast::Isa::avx2;
-    expect_code(SceneBuilder().isa(missing).build(), ErrorCode::unsupported_isa, "not supported by this CPU");
+    for (const lanecast::Isa isa : {lanecast::Isa::sse4_2, lanecast::Isa::avx2, lanecast::Isa::avx512})
+        if (std::find(have.begin(), have.end(), isa) == have.end())
+            return expect_code(SceneBuilder().isa(isa).build(), ErrorCode::unsupported_isa, lanecast::to_string(isa));
+    GTEST_SKIP() << "this build and CPU run every ISA";
 }
 
 lanecast::Scene small_scene(Precisions p = Precisions::both) {

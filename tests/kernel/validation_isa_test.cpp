@@ -34,7 +34,7 @@ TEST(ValidationIsa, UnknownValueIsAnError) {
     ASSERT_FALSE(scene.has_value());
     EXPECT_NE(scene.error().find("LANECAST_ISA"), std::string::npos) << scene.error();
     EXPECT_NE(scene.error().find("avx9000"), std::string::npos) << scene.error();
-    EXPECT_TRUE(one_sphere().isa(lanecast::Isa::sse4_2).build().has_value()) << "an explicit ISA ignores the variable";
+    EXPECT_TRUE(one_sphere().isa(lanecast::supported_isas().front()).build().has_value()) << "an explicit ISA ignores the variable";
 }
 
 TEST(ValidationIsa, KnownValueForcesIsa) {
@@ -54,22 +54,36 @@ TEST(ValidationIsa, EmptyValueMeansBest) {
     EXPECT_NE(scene->isa(), lanecast::Isa::best);
 }
 
-// Every ISA is either supported (and then chosen exactly) or refused with a message naming it.
+// Every ISA is chosen exactly if this build compiled it and this CPU runs it, else refused with
+// a message naming it and why.
 TEST(ValidationIsa, EachIsaIsChosenIfSupportedElseAnError) {
     const auto isas = lanecast::supported_isas();
+    const auto compiled = lanecast::compiled_isas();
     ASSERT_FALSE(isas.empty());
-    EXPECT_EQ(isas.front(), lanecast::Isa::sse4_2);
+    ASSERT_FALSE(compiled.empty());
+    const auto has = [](const std::vector<lanecast::Isa>& v, lanecast::Isa i) { return std::find(v.begin(), v.end(), i) != v.end(); };
     for (const lanecast::Isa isa : {lanecast::Isa::sse4_2, lanecast::Isa::avx2, lanecast::Isa::avx512}) {
         SCOPED_TRACE(lanecast::to_string(isa));
         auto scene = one_sphere().isa(isa).build();
-        if (std::find(isas.begin(), isas.end(), isa) != isas.end()) {
+        if (has(isas, isa)) {
+            ASSERT_TRUE(has(compiled, isa));
             ASSERT_TRUE(scene.has_value()) << scene.error();
             EXPECT_EQ(scene->isa(), isa);
         } else {
             ASSERT_FALSE(scene.has_value());
             EXPECT_NE(scene.error().find(lanecast::to_string(isa)), std::string::npos) << scene.error();
+            const char* why = has(compiled, isa) ? "not supported by this CPU" : "not compiled into this build";
+            EXPECT_NE(scene.error().find(why), std::string::npos) << scene.error();
         }
     }
+}
+
+// The supported ISAs are the compiled ones this CPU runs, in the same order.
+TEST(ValidationIsa, SupportedIsTheCompiledThisCpuRuns) {
+    const auto isas = lanecast::supported_isas();
+    const auto compiled = lanecast::compiled_isas();
+    EXPECT_TRUE(std::includes(compiled.begin(), compiled.end(), isas.begin(), isas.end()));
+    EXPECT_TRUE(std::is_sorted(compiled.begin(), compiled.end()));
 }
 
 }  // namespace

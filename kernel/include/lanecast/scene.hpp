@@ -30,8 +30,12 @@ enum class Isa { best, sse4_2, avx2, avx512 };
 
 /// "sse4.2", "avx2", "avx512" or "best".
 [[nodiscard]] LANECAST_API const char* to_string(Isa isa) noexcept;
-/// The ISAs this CPU can run, narrowest first (always contains sse4_2 on x86-64).
+/// The ISAs compiled into this build (CMake option LANECAST_ISAS; all three by default) that this
+/// CPU runs, narrowest first. A default build on x86-64 always has sse4_2 here.
 [[nodiscard]] LANECAST_API std::vector<Isa> supported_isas();
+/// The ISAs compiled into this build (LANECAST_ISAS), narrowest first, whether or not this CPU
+/// runs them.
+[[nodiscard]] LANECAST_API std::vector<Isa> compiled_isas();
 
 /// The acceleration structure over the spheres (docs/design.md §12). `automatic` builds a BVH
 /// when the scene has more spheres than the measured crossover; `none` and `bvh` force it.

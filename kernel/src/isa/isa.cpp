@@ -1,4 +1,6 @@
-// CPU feature detection and the LANECAST_ISA override.
+// CPU feature detection, the ISAs this build compiled (LANECAST_ISAS) and the LANECAST_ISA
+// override.
+#include "isa/compiled_isas.hpp"
 #include "scene/scene_impl.hpp"
 
 #include <cstdlib>
@@ -30,12 +32,24 @@ bool cpu_has(Isa isa) noexcept {
     }
     return false;
 }
+
+constexpr bool compiled(Isa isa) noexcept {
+    return isa == Isa::sse4_2 ? detail::kCompiledSse42 : isa == Isa::avx2 ? detail::kCompiledAvx2
+                                                                          : isa == Isa::avx512 && detail::kCompiledAvx512;
+}
 }  // namespace
+
+std::vector<Isa> compiled_isas() {
+    std::vector<Isa> out;
+    for (Isa i : {Isa::sse4_2, Isa::avx2, Isa::avx512})
+        if (compiled(i)) out.push_back(i);
+    return out;
+}
 
 std::vector<Isa> supported_isas() {
     std::vector<Isa> out;
     for (Isa i : {Isa::sse4_2, Isa::avx2, Isa::avx512})
-        if (cpu_has(i)) out.push_back(i);
+        if (compiled(i) && cpu_has(i)) out.push_back(i);
     return out;
 }
 
@@ -51,21 +65,31 @@ Expected<Isa> resolve_isa(Isa requested) {
             else return Expected<Isa>::failure(ErrorCode::unsupported_isa, "LANECAST_ISA: unknown ISA \"" + v + "\" (sse4.2, avx2 or avx512)");
         } else {
             const std::vector<Isa> all = supported_isas();
-            if (all.empty()) return Expected<Isa>::failure(ErrorCode::unsupported_isa, "this CPU lacks SSE4.2, the least lanecast needs");
+            if (!cpu_has(Isa::sse4_2))
+                return Expected<Isa>::failure(ErrorCode::unsupported_isa, "this CPU lacks SSE4.2, the least lanecast needs");
+            if (all.empty())
+                return Expected<Isa>::failure(ErrorCode::unsupported_isa, std::string("this CPU runs none of the ISAs compiled into this build (") +
+                                                                              kCompiledIsas + ")");
             return all.back();
         }
     }
+    if (!compiled(requested))
+        return Expected<Isa>::failure(ErrorCode::unsupported_isa, std::string("ISA ") + to_string(requested) +
+                                                                      " is not compiled into this build (LANECAST_ISAS: " + kCompiledIsas + ")");
     if (!cpu_has(requested))
         return Expected<Isa>::failure(ErrorCode::unsupported_isa, std::string("ISA ") + to_string(requested) + " is not supported by this CPU");
     return requested;
 }
 
+// Precondition: the ISA was resolved (compiled and run by this CPU). A table not compiled is
+// named only in a discarded branch, which needs no definition.
 KernelSet kernels_for_isa(Isa isa) noexcept {
-    switch (isa) {
-        case Isa::avx512: return kernels_avx512();
-        case Isa::avx2: return kernels_avx2();
-        default: return kernels_sse42();
-    }
+    if constexpr (kCompiledAvx512)
+        if (isa == Isa::avx512) return kernels_avx512();
+    if constexpr (kCompiledAvx2)
+        if (isa == Isa::avx2) return kernels_avx2();
+    if constexpr (kCompiledSse42) return kernels_sse42();
+    std::abort();  // unreachable: a resolved ISA is compiled
 }
 
 }  // namespace detail
