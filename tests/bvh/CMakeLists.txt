@@ -10,3 +10,7 @@ gtest_discover_tests(bvh_large_ids_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS h
 # The builder's Morton order, an internal step (kernel/src/bvh/bvh_morton.hpp) tested directly.
 lanecast_add_test(bvh_morton_test bvh_morton_test.cpp)
 target_include_directories(bvh_morton_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+
+# The outward rounding helper (kernel/src/common/rounding.hpp), an internal header tested directly.
+lanecast_add_test(rounding_test rounding_test.cpp)
+target_include_directories(rounding_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)

@@ -15,6 +15,11 @@
 namespace lanecast::detail {
 
 inline constexpr int kBvhWidth = 8;
+/// The deepest tree build_bvh makes: SAH splits to level 32 (bvh_build.cpp's kSahDepth, Morton
+/// levels included), then median splits, each level at least halving a cluster of more than one
+/// sphere, so at most 31 more below 2^32 spheres (ids are 32-bit). The traversal stacks are
+/// sized by it (bvh_stack.hpp).
+inline constexpr int kBvhMaxDepth = 64;
 
 /// Eight children. Slab planes `box[a][c]`: a = 0..2 lower x, y, z; a = 3..5 upper x, y, z.
 /// An empty slot has lower = +inf and upper = −inf (no ray can enter it, no NaN arises).

@@ -9,9 +9,11 @@
 #include "bvh/bvh_morton.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -21,8 +23,9 @@ namespace {
 
 constexpr int kBins = 16;
 // Beyond this depth clusters are split at their median: the tree depth stays logarithmic
-// whatever the distribution, so the traversal's fixed stack (bvh_traverse.hpp) cannot overflow.
+// whatever the distribution, below kBvhMaxDepth, so the traversal's fixed stack cannot overflow.
 constexpr int kSahDepth = 32;
+static_assert(kSahDepth + 32 <= kBvhMaxDepth, "median levels below kSahDepth must fit the traversal stack");
 // Larger ranges are split by Morton code. Below this the clusters' records (40 bytes each) fit
 // in L2 and the binned-SAH passes over them are cheap; above it the passes stream from memory
 // and took most of the build (about 50 % of a 10^6-sphere scene build before the Morton levels).
@@ -68,6 +71,7 @@ public:
         else
             node(bounds(0, n), 1);
         codes_ = {};
+        assert(out_.depth <= kBvhMaxDepth);
         // The node count is known only now (about one per 40 spheres with 16-sphere leaves):
         // a reservation up front would have to assume the worst, n/4 nodes, 64 bytes a sphere.
         out_.nodes.shrink_to_fit();
@@ -130,41 +134,31 @@ private:
         return {bounds(c.begin, mid), bounds(mid, c.end)};
     }
 
-    // Builds the node for cluster `c` (more than leaf_max spheres) and returns its index.
+    // Builds the node for cluster `c` (more than leaf_max spheres) and returns its index:
+    // binned SAH splits, the most worth splitting first.
     std::uint32_t node(const Cluster& c, int depth) {
         out_.depth = std::max(out_.depth, depth);
         Cluster kids[kBvhWidth] = {c};
-        int n = 1;
-        while (n < kBvhWidth) {
-            int pick = -1;
-            for (int k = 0; k < n; ++k)
-                if (kids[k].size() > 1 && (pick < 0 || worth(kids[k]) > worth(kids[pick]))) pick = k;
-            if (pick < 0 || (n > 1 && worth(kids[pick]).first == 0)) break;
-            auto [a, b] = split(kids[pick], depth);
-            kids[pick] = a, kids[n++] = b;
-        }
-        const std::uint32_t self = std::uint32_t(out_.nodes.size());
-        out_.nodes.emplace_back();
-        empty_slots(out_.nodes[self]);
-        for (int k = 0; k < n; ++k) {
-            BvhNode& nd = out_.nodes[self];
-            for (int a = 0; a < 3; ++a) nd.box[a][k] = kids[k].box.lo[a], nd.box[a + 3][k] = kids[k].box.hi[a];
-            if (kids[k].size() <= leaf_max_) {
-                nd.first[k] = kids[k].begin, nd.count[k] = std::uint8_t(kids[k].size());
-                out_.leaves += 1;
-            } else {
-                const std::uint32_t child = node(kids[k], depth + 1);
-                out_.nodes[self].first[k] = child;
-            }
-        }
-        return self;
+        const int n = split_until_full(
+            kids, [&](int pick, int count) {
+                if (count > 1 && worth(kids[pick]).first == 0) return false;
+                auto [a, b] = split(kids[pick], depth);
+                kids[pick] = a, kids[count] = b;
+                return true;
+            },
+            [&](const Cluster& k) { return k.size() > 1; },
+            [&](const Cluster& a, const Cluster& b) { return worth(a) > worth(b); });
+        return emit(n, [&](int k) {
+            if (kids[k].size() <= leaf_max_) return Slot{kids[k].box, kids[k].begin, kids[k].size()};
+            return Slot{kids[k].box, node(kids[k], depth + 1), 0};
+        });
     }
 
     // Builds the node for spheres [begin, end) (more than kMortonAbove, not all of one Morton
-    // code) and returns its box: the range is split where the highest bit that differs among its
-    // codes changes, the largest range first, until the node has 8 children. Children of at most
-    // kMortonAbove spheres, or of one code, are built by binned SAH.
-    Box morton(std::uint32_t begin, std::uint32_t end, int depth) {
+    // code) and returns its index and box: the range is split where the highest bit that differs
+    // among its codes changes, the largest range first, until the node has 8 children. Children
+    // of at most kMortonAbove spheres, or of one code, are built by binned SAH.
+    std::pair<std::uint32_t, Box> morton(std::uint32_t begin, std::uint32_t end, int depth) {
         out_.depth = std::max(out_.depth, depth);
         struct Range {
             std::uint32_t begin, end;
@@ -172,43 +166,76 @@ private:
         };
         auto splittable = [this](const Range& r) { return r.size() > leaf_max_ && codes_[r.begin] != codes_[r.end - 1]; };
         Range kids[kBvhWidth] = {{begin, end}};
+        const int n = split_until_full(
+            kids, [&](int pick, int count) {
+                const Range r = kids[pick];
+                const int bit = 31 - std::countl_zero(codes_[r.begin] ^ codes_[r.end - 1]);
+                const auto mid = std::partition_point(codes_.begin() + r.begin, codes_.begin() + r.end,
+                                                      [bit](std::uint32_t code) { return ((code >> bit) & 1u) == 0; });
+                const auto m = std::uint32_t(mid - codes_.begin());
+                kids[pick] = {r.begin, m}, kids[count] = {m, r.end};
+                return true;
+            },
+            splittable, [](const Range& a, const Range& b) { return a.size() > b.size(); });
+        Box box;
+        const std::uint32_t self = emit(n, [&](int k) {
+            Slot slot{};
+            if (kids[k].size() > kMortonAbove && splittable(kids[k])) {
+                std::tie(slot.first, slot.box) = morton(kids[k].begin, kids[k].end, depth + 1);
+            } else {
+                const Cluster c = bounds(kids[k].begin, kids[k].end);
+                slot.box = c.box;
+                if (c.size() <= leaf_max_)
+                    slot.first = c.begin, slot.count = c.size();
+                else
+                    slot.first = node(c, depth + 1);
+            }
+            box.grow(slot.box);
+            return slot;
+        });
+        return {self, box};
+    }
+
+    // One child of a node being emitted: its box, and a leaf's spheres [first, first + count)
+    // or (count 0) the index of its node.
+    struct Slot {
+        Box box;
+        std::uint32_t first = 0, count = 0;
+    };
+
+    // The node emitter both strategies share: appends a node of `n` children, child k given by
+    // `child(k)`, which may build its subtree first (appending nodes, so the node is looked up
+    // again after each call), and returns the node's index.
+    template <class Child>
+    std::uint32_t emit(int n, Child&& child) {
+        const std::uint32_t self = std::uint32_t(out_.nodes.size());
+        out_.nodes.emplace_back();
+        empty_slots(out_.nodes[self]);
+        for (int k = 0; k < n; ++k) {
+            const Slot slot = child(k);
+            BvhNode& nd = out_.nodes[self];
+            for (int a = 0; a < 3; ++a) nd.box[a][k] = slot.box.lo[a], nd.box[a + 3][k] = slot.box.hi[a];
+            nd.first[k] = slot.first, nd.count[k] = std::uint8_t(slot.count);
+            if (slot.count > 0) out_.leaves += 1;
+        }
+        return self;
+    }
+
+    // The loop both strategies share: while the node has fewer than 8 children, split the
+    // splittable child that `before` ranks first (the earliest among equals) with `split(pick,
+    // count)`, which puts the two halves at `pick` and `count`, or returns false to stop.
+    // Returns the number of children.
+    template <class Kid, class Split, class Splittable, class Before>
+    static int split_until_full(Kid (&kids)[kBvhWidth], Split&& split, Splittable&& splittable, Before&& before) {
         int n = 1;
         while (n < kBvhWidth) {
             int pick = -1;
             for (int k = 0; k < n; ++k)
-                if (splittable(kids[k]) && (pick < 0 || kids[k].size() > kids[pick].size())) pick = k;
-            if (pick < 0) break;
-            const Range r = kids[pick];
-            const int bit = 31 - std::countl_zero(codes_[r.begin] ^ codes_[r.end - 1]);
-            const auto mid = std::partition_point(codes_.begin() + r.begin, codes_.begin() + r.end,
-                                                  [bit](std::uint32_t code) { return ((code >> bit) & 1u) == 0; });
-            const auto m = std::uint32_t(mid - codes_.begin());
-            kids[pick] = {r.begin, m}, kids[n++] = {m, r.end};
+                if (splittable(kids[k]) && (pick < 0 || before(kids[k], kids[pick]))) pick = k;
+            if (pick < 0 || !split(pick, n)) break;
+            ++n;
         }
-        const std::uint32_t self = std::uint32_t(out_.nodes.size());
-        out_.nodes.emplace_back();
-        empty_slots(out_.nodes[self]);
-        Box box;
-        for (int k = 0; k < n; ++k) {
-            Box kid;
-            std::uint32_t first = 0, count = 0;
-            if (kids[k].size() > kMortonAbove && splittable(kids[k])) {
-                first = std::uint32_t(out_.nodes.size());
-                kid = morton(kids[k].begin, kids[k].end, depth + 1);
-            } else {
-                const Cluster c = bounds(kids[k].begin, kids[k].end);
-                kid = c.box;
-                if (c.size() <= leaf_max_)
-                    first = c.begin, count = c.size(), out_.leaves += 1;
-                else
-                    first = node(c, depth + 1);
-            }
-            BvhNode& nd = out_.nodes[self];
-            for (int a = 0; a < 3; ++a) nd.box[a][k] = kid.lo[a], nd.box[a + 3][k] = kid.hi[a];
-            nd.first[k] = first, nd.count[k] = std::uint8_t(count);
-            box.grow(kid);
-        }
-        return box;
+        return n;
     }
 
     static void empty_slots(BvhNode& nd) noexcept {

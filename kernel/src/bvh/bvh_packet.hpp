@@ -9,6 +9,8 @@
 // What this saves over one traversal per ray: the pops, sorts and branches are paid once per
 // packet, and a leaf costs count/step solves instead of one per ray.
 #include "bvh/bvh_packet_box.hpp"
+#include "bvh/bvh_stack.hpp"
+#include "common/set_bits.hpp"
 
 #include <lanecast/packet.hpp>
 
@@ -67,16 +69,16 @@ inline bool coherent(const Packet& p, LaneMask mask, double extent) noexcept {
 inline constexpr unsigned kHullLevels = 2;
 
 /// The spheres of the BVH against the rays of `r` (kStep rays; lanes 2l, 2l + 1 for ray l when
-/// `Paired`), committed into `g`. Returns true when an occlusion query may stop (every valid
+/// `K.paired`), committed into `g`. Returns true when an occlusion query may stop (every valid
 /// lane occluded).
-template <class T, class Arch, unsigned F, bool Paired, bool Ortho, bool AnyHit>
+template <class T, class Arch, unsigned F, Walk K>
 bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r,
-                Gather<T, Arch, AnyHit>& g) noexcept {
+                Gather<T, Arch, K.any_hit>& g) noexcept {
     using S = Simd<T, Arch>;
-    using G = Fetch<T, Arch, Paired>;
+    using G = Fetch<T, Arch, K.paired>;
     constexpr int W = S::W;
-    constexpr int N = Paired ? W / 2 : W;      // rays in the vector
-    constexpr int lane = Paired ? 2 : 1;       // lane of ray l: lane·l
+    constexpr int N = K.paired ? W / 2 : W;      // rays in the vector
+    constexpr int lane = K.paired ? 2 : 1;       // lane of ray l: lane·l
     alignas(64) T ox[W], oy[W], oz[W], dx[W], dy[W], dz[W], lo[W], hi[W];
     r.ox.store_aligned(ox), r.oy.store_aligned(oy), r.oz.store_aligned(oz);
     r.dx.store_aligned(dx), r.dy.store_aligned(dy), r.dz.store_aligned(dz);
@@ -90,8 +92,8 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         if (((valid >> k) & 1u) == 0) continue;
         const T o[3] = {ox[k], oy[k], oz[k]}, d[3] = {dx[k], dy[k], dz[k]};
         br[l] = query_box_ray<T, F>(bvh, o, d);
-        tmin_box[l] = float_down(double(lo[k]) * br[l].to_box);
-        best_box[l] = float_up(double(hi[k]) * br[l].to_box);
+        tmin_box[l] = float_below(double(lo[k]) * br[l].to_box);
+        best_box[l] = float_above(double(hi[k]) * br[l].to_box);
         live |= 1u << l;
     }
     // Rays that share a hull are tested as one in the top kHullLevels levels (bvh_packet_box.hpp);
@@ -99,42 +101,38 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
     const bool hull = live != 0 && hull_fits(br, live);
     const PacketBox box = hull ? PacketBox::of(br, live) : PacketBox{};
     float hull_tmin = INFINITY, hull_best = -INFINITY;
-    for (unsigned b = live; b != 0; b &= b - 1) {
-        const int l = __builtin_ctz(b);
+    for (const int l : set_bits(live)) {
         hull_tmin = std::min(hull_tmin, tmin_box[l]), hull_best = std::max(hull_best, best_box[l]);
     }
     struct Entry { std::uint32_t first, count; float t; unsigned rays, depth; };
-    Entry stack[512];
-    int top = 0;
-    if (live != 0) stack[top++] = {0, 0, -INFINITY, live, 0};
-    while (top > 0) {
-        const Entry e = stack[--top];
+    BvhStack<Entry> stack;
+    if (live != 0) stack.push({0, 0, -INFINITY, live, 0});
+    while (!stack.empty()) {
+        const Entry e = stack.pop();
         unsigned rays = 0;
-        for (unsigned b = e.rays & live; b != 0; b &= b - 1) {
-            const int l = __builtin_ctz(b);
+        for (const int l : set_bits(e.rays & live)) {
             if (e.t <= best_box[l]) rays |= 1u << l;
         }
         if (rays == 0) continue;
         if (e.count > 0) {
             for (std::uint32_t i = e.first; i < e.first + e.count; i += std::uint32_t(G::step)) {
                 typename S::M ok;
-                const auto t = sphere_solve<T, Arch, F, Ortho>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i),
+                const auto t = sphere_solve<T, Arch, F, K>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i),
                                                                G::at(sp.r2, i), ok);
                 if (xsimd::none(ok)) continue;
                 if (g.template add<true>(ok, t, G::at(sp.id, i), r.valid)) return true;
             }
-            if constexpr (AnyHit) {
+            if constexpr (K.any_hit) {
                 const unsigned hit = S::bits(g.hit);
                 for (int l = 0; l < N; ++l)
-                    if (((hit >> (lane * l)) & (Paired ? 3u : 1u)) != 0) live &= ~(1u << l);
+                    if (((hit >> (lane * l)) & (K.paired ? 3u : 1u)) != 0) live &= ~(1u << l);
             } else {
                 alignas(64) T ts[W];
                 g.t.store_aligned(ts);
                 hull_best = -INFINITY;
-                for (unsigned b = live; b != 0; b &= b - 1) {
-                    const int l = __builtin_ctz(b);
-                    const T t = Paired && ts[2 * l + 1] < ts[2 * l] ? ts[2 * l + 1] : ts[lane * l];
-                    best_box[l] = float_up(double(t) * br[l].to_box);
+                for (const int l : set_bits(live)) {
+                    const T t = K.paired && ts[2 * l + 1] < ts[2 * l] ? ts[2 * l + 1] : ts[lane * l];
+                    best_box[l] = float_above(double(t) * br[l].to_box);
                     hull_best = std::max(hull_best, best_box[l]);
                 }
             }
@@ -145,32 +143,25 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         unsigned child_rays[kBvhWidth] = {};
         for (float& v : child_t) v = INFINITY;
         if (hull && e.depth < kHullLevels) {
-            for (unsigned bits = node_hits_hull<Arch>(nd, box, hull_tmin, hull_best, child_t); bits != 0; bits &= bits - 1)
-                child_rays[__builtin_ctz(bits)] = rays;
+            for (const int c : set_bits(node_hits_hull<Arch>(nd, box, hull_tmin, hull_best, child_t))) child_rays[c] = rays;
             rays = 0;
         }
-        for (; rays != 0; rays &= rays - 1) {
-            const int l = __builtin_ctz(rays);
+        for (const int l : set_bits(rays)) {
             alignas(64) float tn[kBvhWidth];
             unsigned bits = 0xFFu;
             if (br[l].all)
                 for (float& v : tn) v = -INFINITY;
             else
                 bits = node_hits<Arch>(nd, br[l], tmin_box[l], best_box[l], tn);
-            for (; bits != 0; bits &= bits - 1) {
-                const int c = __builtin_ctz(bits);
+            for (const int c : set_bits(bits)) {
                 child_rays[c] |= 1u << l;
                 child_t[c] = tn[c] < child_t[c] ? tn[c] : child_t[c];
             }
         }
-        // Push far to near so the nearest child is popped first (insertion into the stack top).
-        const int base = top;
+        const int base = stack.mark();
         for (int c = 0; c < kBvhWidth; ++c) {
             if (child_rays[c] == 0 || (nd.count[c] == 0 && nd.box[0][c] == INFINITY)) continue;
-            const Entry x{nd.first[c], nd.count[c], child_t[c], child_rays[c], e.depth + 1};
-            int j = top++;
-            while (j > base && stack[j - 1].t < x.t) stack[j] = stack[j - 1], --j;
-            stack[j] = x;
+            stack.push_by_distance(base, {nd.first[c], nd.count[c], child_t[c], child_rays[c], e.depth + 1});
         }
     }
     return false;

@@ -13,6 +13,9 @@
 // that slab unbounded, as in node_hits. The box is kept when some ray might keep it: entry at
 // most the packet's largest nearest t, exit beyond its smallest tmin.
 #include "bvh/bvh_traverse.hpp"
+#include "common/set_bits.hpp"
+
+#include <bit>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -31,8 +34,8 @@ struct PacketBox {
             p.o_lo_min[a] = p.o_hi_min[a] = p.inv_min[a] = INFINITY;
             p.o_lo_max[a] = p.o_hi_max[a] = p.inv_max[a] = -INFINITY;
         }
-        for (unsigned b = live; b != 0; b &= b - 1) {
-            const BoxRay& r = rays[__builtin_ctz(b)];
+        for (const int l : set_bits(live)) {
+            const BoxRay& r = rays[l];
             for (int a = 0; a < 3; ++a) {
                 p.o_lo_min[a] = std::min(p.o_lo_min[a], r.o_lo[a]), p.o_lo_max[a] = std::max(p.o_lo_max[a], r.o_lo[a]);
                 p.o_hi_min[a] = std::min(p.o_hi_min[a], r.o_hi[a]), p.o_hi_max[a] = std::max(p.o_hi_max[a], r.o_hi[a]);
@@ -46,9 +49,9 @@ struct PacketBox {
 
 /// Whether the live rays can share one hull: finite pads, no box rescaling, one octant.
 inline bool hull_fits(const BoxRay* rays, unsigned live) noexcept {
-    const int first = __builtin_ctz(live);
-    for (unsigned b = live; b != 0; b &= b - 1) {
-        const BoxRay& r = rays[__builtin_ctz(b)];
+    const int first = std::countr_zero(live);
+    for (const int l : set_bits(live)) {
+        const BoxRay& r = rays[l];
         if (r.all || r.to_box != 1.0) return false;
         for (int a = 0; a < 3; ++a)
             if (r.near[a] != rays[first].near[a]) return false;

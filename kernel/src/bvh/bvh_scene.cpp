@@ -1,5 +1,6 @@
 // Scene side of the BVH build: one outward-rounded float box per sphere, then the tree.
 #include "bvh/bvh_scene.hpp"
+#include "common/rounding.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -10,21 +11,6 @@
 namespace lanecast::detail {
 
 namespace {
-// x rounded to float downward (upward): the float nearest x, stepped one ulp when rounding went
-// the wrong way. By the bits, not std::nextafter (a libm call per box side at 10^6 spheres).
-float step_down(float f) noexcept {
-    if (f == 0) return -std::numeric_limits<float>::denorm_min();
-    const std::uint32_t b = std::bit_cast<std::uint32_t>(f);
-    return std::bit_cast<float>(f > 0 ? b - 1 : b + 1);
-}
-float below(double x) noexcept {
-    const float f = float(x);
-    return double(f) > x && f != -INFINITY ? step_down(f) : f;
-}
-float above(double x) noexcept {
-    const float f = float(x);
-    return double(f) < x && f != INFINITY ? -step_down(-f) : f;
-}
 double least(double a, double b) noexcept { return b < a ? b : a; }
 /// The middle of [lo, hi], finite whatever the bounds: a double scene's sphere beyond float's
 /// range has an infinite float box (±inf, or −inf..+inf), whose float midpoint would be inf or
@@ -50,8 +36,8 @@ std::vector<std::uint32_t> build_scene_bvh(const std::vector<SphereDesc>& sphere
         BvhPrim& p = prims[k];
         for (int a = 0; a < 3; ++a) {
             const double cf = double(float(c[a]));
-            p.lo[a] = below(least(c[a] - s.radius, cf - rf));
-            p.hi[a] = above(most(c[a] + s.radius, cf + rf));
+            p.lo[a] = float_below(least(c[a] - s.radius, cf - rf));
+            p.hi[a] = float_above(most(c[a] + s.radius, cf + rf));
             p.c[a] = centre(p.lo[a], p.hi[a]);
             reach += most(std::fabs(c[a]), std::fabs(cf));
         }

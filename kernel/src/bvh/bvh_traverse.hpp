@@ -17,6 +17,9 @@
 // Ray Traversal"). A box is skipped only if its (padded) entry lies beyond the nearest t or
 // its exit at or before tmin.
 #include "bvh/bvh.hpp"
+#include "bvh/bvh_stack.hpp"
+#include "common/set_bits.hpp"
+#include "common/rounding.hpp"
 #include "query/traverse.hpp"
 
 #include <immintrin.h>
@@ -33,17 +36,6 @@ namespace {
 /// one (AVX2, AVX-512), else two halves.
 template <class Arch>
 using BoxArch = std::conditional_t<(xsimd::batch<float, Arch>::size >= 8), xsimd::avx2, Arch>;
-
-/// x rounded to float and moved outward by 2^−22 relative: at least x (up) or at most x
-/// (down) for finite x, without nextafter (this runs once per ray and per leaf hit).
-inline float float_up(double x) noexcept {
-    const float f = float(x);
-    return f + std::fabs(f) * 0x1p-22f;
-}
-inline float float_down(double x) noexcept {
-    const float f = float(x);
-    return f - std::fabs(f) * 0x1p-22f;
-}
 
 /// One ray in the boxes' float space. Double directions beyond 2^±60 are scaled by 2^−e
 /// first (exact) so that their float reciprocals stay finite; then t_box = t·2^e. The origin
@@ -137,30 +129,29 @@ inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, fl
     return bits;
 }
 
-/// The nearest hit (or, `AnyHit`, whether any) of the one ray broadcast in `r` over the BVH's
+/// The nearest hit (or, `K.any_hit`, whether any) of the one ray broadcast in `r` over the BVH's
 /// spheres. `best_t`/`best_id` start at (tmax, −1); t stays in r's (rescaled) units.
-template <class T, class Arch, unsigned F, bool Ortho, bool AnyHit>
+template <class T, class Arch, unsigned F, Walk K>
 bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r, const BoxRay& br, T tmin,
              T& best_t, std::int32_t& best_id) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
     constexpr int W = S::W;
     struct Entry { std::uint32_t first, count; float t; };
-    Entry stack[512];
-    int top = 0;
-    stack[top++] = {0, 0, -INFINITY};
-    const float tmin_box = float_down(double(tmin) * br.to_box);
-    float best_box = float_up(double(best_t) * br.to_box);
-    while (top > 0) {
-        const Entry e = stack[--top];
+    BvhStack<Entry> stack;
+    stack.push({0, 0, -INFINITY});
+    const float tmin_box = float_below(double(tmin) * br.to_box);
+    float best_box = float_above(double(best_t) * br.to_box);
+    while (!stack.empty()) {
+        const Entry e = stack.pop();
         if (e.t > best_box) continue;
         if (e.count > 0) {
             for (std::uint32_t i = e.first; i < e.first + e.count; i += W) {
                 typename S::M ok;
-                const B t = sphere_solve<T, Arch, F, Ortho>(r, B::load_unaligned(sp.cx + i), B::load_unaligned(sp.cy + i),
+                const B t = sphere_solve<T, Arch, F, K>(r, B::load_unaligned(sp.cx + i), B::load_unaligned(sp.cy + i),
                                                             B::load_unaligned(sp.cz + i), B::load_unaligned(sp.r2 + i), ok);
                 if (xsimd::none(ok)) continue;
-                if constexpr (AnyHit) {
+                if constexpr (K.any_hit) {
                     if (xsimd::any(ok & (t < B(best_t)))) return true;
                 } else {
                     ok = ok & (t <= B(best_t));  // only nearer roots or ties can change the answer
@@ -169,11 +160,10 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
                     alignas(64) std::int32_t ids[W];
                     xsimd::select(ok, t, S::inf()).store_aligned(ts);
                     store_ids<T, Arch>(B::load_unaligned(sp.id + i), ids);
-                    for (unsigned bits = S::bits(ok); bits != 0; bits &= bits - 1) {  // candidate lanes only
-                        const int l = __builtin_ctz(bits);
+                    for (const int l : set_bits(S::bits(ok))) {  // candidate lanes only
                         if (ts[l] < best_t || (ts[l] == best_t && ids[l] < best_id)) best_t = ts[l], best_id = ids[l];
                     }
-                    best_box = float_up(double(best_t) * br.to_box);
+                    best_box = float_above(double(best_t) * br.to_box);
                 }
             }
             continue;
@@ -183,15 +173,10 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
         unsigned bits = br.all ? 0xFFu : node_hits<Arch>(nd, br, tmin_box, best_box, tn);
         if (br.all)
             for (float& v : tn) v = -INFINITY;
-        // Push far to near so the nearest child is popped first (insertion into the stack top).
-        const int base = top;
-        for (; bits != 0; bits &= bits - 1) {
-            const int c = __builtin_ctz(bits);
-            Entry x{nd.first[c], nd.count[c], tn[c]};
-            if (x.count == 0 && nd.box[0][c] == INFINITY) continue;  // empty slot
-            int j = top++;
-            while (j > base && stack[j - 1].t < x.t) stack[j] = stack[j - 1], --j;
-            stack[j] = x;
+        const int base = stack.mark();
+        for (const int c : set_bits(bits)) {
+            if (nd.count[c] == 0 && nd.box[0][c] == INFINITY) continue;  // empty slot
+            stack.push_by_distance(base, {nd.first[c], nd.count[c], tn[c]});
         }
     }
     return false;
@@ -206,8 +191,8 @@ inline T lane0(typename Simd<T, Arch>::B v) noexcept {
 }
 
 /// One ray's query over a BVH scene: spheres through the tree, then the planes. Nearest: t
-/// (caller's units, +inf on a miss) and id; AnyHit: returns whether the ray is occluded.
-template <class T, class Arch, unsigned F, bool Ortho, bool AnyHit>
+/// (caller's units, +inf on a miss) and id; `K.any_hit`: returns whether the ray is occluded.
+template <class T, class Arch, unsigned F, Walk K>
 bool bvh_query(const SceneView<T>& s, const T o[3], const T d[3], T tmin, T tmax, T& t_out,
                std::int32_t& id_out) noexcept {
     using S = Simd<T, Arch>;
@@ -223,18 +208,18 @@ bool bvh_query(const SceneView<T>& s, const T o[3], const T d[3], T tmin, T tmax
     if ((F & kSpheres) != 0 && !bvh.nodes.empty()) {
         const T dr[3] = {lane0<T, Arch>(r.dx), lane0<T, Arch>(r.dy), lane0<T, Arch>(r.dz)};
         const BoxRay br = query_box_ray<T, F>(bvh, o, dr);
-        if (bvh_ray<T, Arch, F, Ortho, AnyHit>(s.spheres, bvh, r, br, lo, best, id)) return true;
+        if (bvh_ray<T, Arch, F, K>(s.spheres, bvh, r, br, lo, best, id)) return true;
     }
     if constexpr ((F & kPlanes) != 0) {
-        Gather<T, Arch, AnyHit> g{B(best), B(encode_id<T>(id)), S::none()};
-        if constexpr (AnyHit) g.t = r.tmax;
-        planes_nearest<T, Arch, false, AnyHit>(s.planes, r, g);
-        if constexpr (AnyHit) return xsimd::any(g.hit);
+        Gather<T, Arch, K.any_hit> g{B(best), B(encode_id<T>(id)), S::none()};
+        if constexpr (K.any_hit) g.t = r.tmax;
+        planes_nearest<T, Arch, Walk{.any_hit = K.any_hit}>(s.planes, r, g);
+        if constexpr (K.any_hit) return xsimd::any(g.hit);
         alignas(64) std::int32_t ids[S::W];
         store_ids<T, Arch>(g.id, ids);
         best = lane0<T, Arch>(g.t), id = ids[0];
     }
-    if constexpr (!AnyHit) {
+    if constexpr (!K.any_hit) {
         if (best < hi) t_out = r.scaled ? best * lane0<T, Arch>(r.t_scale) : best, id_out = id;
     }
     return false;

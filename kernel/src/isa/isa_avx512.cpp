@@ -1,6 +1,5 @@
 // Kernels for AVX-512 (16 float / 8 double lanes). An 8-ray float packet fills half a zmm
 // (same cost per instruction as ymm); streams and render tiles use all 16 lanes.
-#include "isa/tile_store_avx512.hpp"  // before isa_table.hpp: specializes WideByteStore
 #include "isa/isa_table.hpp"
 
 namespace lanecast::detail {

@@ -1,5 +1,4 @@
 // Pinhole tile kernels compiled for avx512 (flags in kernel/CMakeLists.txt).
-#include "isa/tile_store_avx512.hpp"  // before pinhole_kernel.hpp: specializes WideByteStore
 #include "render/pinhole/pinhole_kernel.hpp"
 
 namespace lanecast::detail {

@@ -124,13 +124,13 @@ inline bool is_ortho(const Packet& p) noexcept {
 
 /// A packet's vector of rays over a BVH scene: the spheres by the packet traversal, then the
 /// planes (ties broken by id, as the spheres came out of id order).
-template <class T, class Arch, unsigned F, bool Ortho, bool AnyHit>
-inline void bvh_packet_query(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, AnyHit>& g) noexcept {
+/// `K.paired` is the packet's pairing (kPaired).
+template <class T, class Arch, unsigned F, Walk K>
+inline void bvh_packet_query(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, K.any_hit>& g) noexcept {
     if constexpr ((F & kSpheres) != 0) {
-        if (!s.bvh->nodes.empty() && bvh_packet<T, Arch, F, kPaired<T, Arch>, Ortho, AnyHit>(s.spheres, *s.bvh, r, g))
-            return;
+        if (!s.bvh->nodes.empty() && bvh_packet<T, Arch, F, K>(s.spheres, *s.bvh, r, g)) return;
     }
-    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, kPaired<T, Arch>, AnyHit>(s.planes, r, g);
+    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, K>(s.planes, r, g);
 }
 
 /// Nearest hits of a packet (general or coherent) with optional intervals.
@@ -146,9 +146,9 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
             T o[3], d[3], lo, hi;
             packet_ray(p, iv, l, s.epsilon, o, d, lo, hi);
             if (ortho)
-                bvh_query<T, Arch, F, true, false>(s, o, d, lo, hi, h.t[l], h.id[l]);
+                bvh_query<T, Arch, F, Walk{.ortho = true}>(s, o, d, lo, hi, h.t[l], h.id[l]);
             else
-                bvh_query<T, Arch, F, false, false>(s, o, d, lo, hi, h.t[l], h.id[l]);
+                bvh_query<T, Arch, F, Walk{}>(s, o, d, lo, hi, h.t[l], h.id[l]);
         }
         return;
     }
@@ -157,13 +157,13 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
         auto g = Gather<T, Arch, false>::start(r.tmax);
         if (s.bvh != nullptr) {
             if (ortho)
-                bvh_packet_query<T, Arch, F, true, false>(s, r, g);
+                bvh_packet_query<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
             else
-                bvh_packet_query<T, Arch, F, false, false>(s, r, g);
+                bvh_packet_query<T, Arch, F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
         } else if (ortho) {
-            traverse<T, Arch, F, kPaired<T, Arch>, true>(s, r, g);
+            traverse<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
         } else {
-            traverse<T, Arch, F, kPaired<T, Arch>>(s, r, g);
+            traverse<T, Arch, F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
         }
         store_hits<T, Arch>(unscaled(r, g.t), g.id, h.t + o, h.id + o, step);
     }
@@ -182,7 +182,7 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
             T o[3], d[3], lo, hi, t;
             std::int32_t id;
             packet_ray(p, iv, l, s.epsilon, o, d, lo, hi);
-            if (bvh_query<T, Arch, F, false, true>(s, o, d, lo, hi, t, id)) out |= 1u << l;
+            if (bvh_query<T, Arch, F, Walk{.any_hit = true}>(s, o, d, lo, hi, t, id)) out |= 1u << l;
         }
         return LaneMask(out);
     }
@@ -191,9 +191,9 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
         auto g = Gather<T, Arch, true>::start(r.tmax);
         if (xsimd::any(r.valid)) {
             if (s.bvh != nullptr)
-                bvh_packet_query<T, Arch, F, false, true>(s, r, g);
+                bvh_packet_query<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
             else
-                traverse<T, Arch, F, kPaired<T, Arch>, false, true>(s, r, g);
+                traverse<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
         }
         const unsigned bits = S::bits(g.hit);
         for (int l = 0; l < step; ++l) {
@@ -225,14 +225,14 @@ inline RayLanes<T, Arch> stream_lanes(const RayStream<T>& rs, std::size_t base, 
 }
 
 /// Every ray of a stream through the BVH, one at a time; `put(i, occluded, t, id)` stores ray i's
-/// answer (nearest: t and id; `AnyHit`: occluded).
-template <class T, class Arch, unsigned F, bool AnyHit, class Put>
+/// answer (nearest: t and id; `K.any_hit`: occluded).
+template <class T, class Arch, unsigned F, Walk K, class Put>
 inline void bvh_stream(const SceneView<T>& s, const RayStream<T>& rs, Put&& put) noexcept {
     for (std::size_t i = 0; i < rs.count; ++i) {
         T o[3], d[3], lo, hi, t;
         std::int32_t id;
         stream_ray(rs, i, s.epsilon, o, d, lo, hi);
-        const bool occluded = bvh_query<T, Arch, F, false, AnyHit>(s, o, d, lo, hi, t, id);
+        const bool occluded = bvh_query<T, Arch, F, K>(s, o, d, lo, hi, t, id);
         put(i, occluded, t, id);
     }
 }
@@ -242,7 +242,7 @@ void stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, const HitStrea
     using S = Simd<T, Arch>;
     constexpr int W = S::W;
     if (s.bvh != nullptr) {
-        bvh_stream<T, Arch, F, false>(s, rs, [&](std::size_t i, bool, T t, std::int32_t id) {
+        bvh_stream<T, Arch, F, Walk{}>(s, rs, [&](std::size_t i, bool, T t, std::int32_t id) {
             if (hs.t != nullptr) hs.t[i * hs.t_stride] = t;
             if (hs.id != nullptr) hs.id[i * hs.id_stride] = id;
         });
@@ -270,14 +270,14 @@ void occluded_stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, std::
     using S = Simd<T, Arch>;
     constexpr int W = S::W;
     if (s.bvh != nullptr) {
-        bvh_stream<T, Arch, F, true>(s, rs, [&](std::size_t i, bool occluded, T, std::int32_t) { out[i] = occluded ? 1 : 0; });
+        bvh_stream<T, Arch, F, Walk{.any_hit = true}>(s, rs, [&](std::size_t i, bool occluded, T, std::int32_t) { out[i] = occluded ? 1 : 0; });
         return;
     }
     for (std::size_t base = 0; base < rs.count; base += W) {
         const int count = int(rs.count - base < std::size_t(W) ? rs.count - base : std::size_t(W));
         const auto r = stream_lanes<T, Arch>(rs, base, count, s.epsilon);
         auto g = Gather<T, Arch, true>::start(r.tmax);
-        if (xsimd::any(r.valid)) traverse<T, Arch, F, false, false, true>(s, r, g);
+        if (xsimd::any(r.valid)) traverse<T, Arch, F, Walk{.any_hit = true}>(s, r, g);
         const unsigned bits = S::bits(g.hit);
         for (int l = 0; l < count; ++l) out[base + std::size_t(l)] = std::uint8_t((bits >> l) & 1u);
     }

@@ -101,10 +101,10 @@ struct Fetch {
 /// Every plane against W rays. Planes are visited after spheres (or after a tile's
 /// front-to-back spheres), so ids are not increasing here: ties are broken explicitly.
 /// Returns true when an occlusion query may stop.
-template <class T, class Arch, bool Paired = false, bool AnyHit = false>
-inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, Gather<T, Arch, AnyHit>& g) noexcept {
+template <class T, class Arch, Walk K = Walk{}>
+inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, Gather<T, Arch, K.any_hit>& g) noexcept {
     using S = Simd<T, Arch>;
-    using G = Fetch<T, Arch, Paired>;
+    using G = Fetch<T, Arch, K.paired>;
     for (std::size_t i = 0; i < pl.n; i += G::step) {
         typename S::M ok;
         const auto t = plane_hit<T, Arch>(r, G::at(pl.px, i), G::at(pl.py, i), G::at(pl.pz, i), G::at(pl.nx, i),
@@ -115,13 +115,13 @@ inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, G
 }
 
 /// One sphere (or a pair, or W leaf spheres) against the rays of `r`: the solve the variant
-/// names. `Ortho`: d = (0, 0, −1), the divide-free solve of ortho_solve.hpp.
-template <class T, class Arch, unsigned F, bool Ortho>
+/// names (`K.ortho`: the divide-free solve of ortho_solve.hpp).
+template <class T, class Arch, unsigned F, Walk K>
 inline typename Simd<T, Arch>::B sphere_solve(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B cx,
                                               typename Simd<T, Arch>::B cy, typename Simd<T, Arch>::B cz,
                                               typename Simd<T, Arch>::B r2, typename Simd<T, Arch>::M& ok) noexcept {
     ok = r.valid;
-    if constexpr (Ortho)
+    if constexpr (K.ortho)
         return ortho_sphere<T, Arch>(r.ox - cx, r.oy - cy, r.oz - cz, r2, r.eps, ok);
     else if constexpr ((F & kTextbook) != 0)
         return sphere_textbook<T, Arch>(r, cx, cy, cz, r2, r.eps, ok);
@@ -131,21 +131,21 @@ inline typename Simd<T, Arch>::B sphere_solve(const RayLanes<T, Arch>& r, typena
 
 /// Visits all objects for one vector of rays; `g` starts at Gather::start(tmax).
 /// Spheres come in id order (per lane), so their commits need no tie-break.
-template <class T, class Arch, unsigned F, bool Paired = false, bool Ortho = false, bool AnyHit = false>
-inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, AnyHit>& g) noexcept {
+template <class T, class Arch, unsigned F, Walk K = Walk{}>
+inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, K.any_hit>& g) noexcept {
     using S = Simd<T, Arch>;
-    using G = Fetch<T, Arch, Paired>;
+    using G = Fetch<T, Arch, K.paired>;
     if constexpr ((F & kSpheres) != 0) {
         const SphereView<T>& sp = s.spheres;
         for (std::size_t i = 0; i < sp.n; i += G::step) {
             typename S::M ok;
-            const auto t = sphere_solve<T, Arch, F, Ortho>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i),
+            const auto t = sphere_solve<T, Arch, F, K>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i),
                                                            G::at(sp.r2, i), ok);
             if (xsimd::none(ok)) continue;
             if (g.template add<false>(ok, t, G::at(sp.id, i), r.valid)) return;
         }
     }
-    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, Paired, AnyHit>(s.planes, r, g);
+    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, K>(s.planes, r, g);
 }
 
 }  // namespace

@@ -7,20 +7,14 @@
 // fz − r (√Δ ≤ r in rounded arithmetic too, since Δ ≤ fl(r²) and sqrt(fl(r²)) = r).
 #include "query/traverse.hpp"
 #include "render/ortho/ortho_tile.hpp"
+#include "render/tile_shape.hpp"
+#include "render/wide_byte_store.hpp"
 
 #include <cstring>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
-
-/// A vector store of two full rows of display bytes (16 lanes = 2 rows × 8 pixels), for ISAs
-/// that have one: specialized in tile_store_avx512.hpp, which isa_avx512.cpp includes first.
-template <class Arch>
-struct WideByteStore {
-    static constexpr bool available = false;
-    static void two_rows(const std::uint8_t*, const std::int32_t*, std::uint8_t*, std::uint8_t*) noexcept {}
-};
 
 /// Writes one vector's lanes (`bits`) to the frame: lane l is pixel (r0 + r + l / BW,
 /// c0 + c + l % BW). Runs of 8 contiguous pixels are written with plain loops the compiler
@@ -29,7 +23,7 @@ template <class T, class Arch>
 inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typename Simd<T, Arch>::B t,
                         typename Simd<T, Arch>::B id) noexcept {
     constexpr int W = Simd<T, Arch>::W;
-    constexpr int BW = W >= 8 ? 8 : W;
+    constexpr int BW = VectorShape<W>::cols;
     alignas(64) T ts[W];
     alignas(64) std::int32_t ids[W];
     t.store_aligned(ts);
@@ -82,13 +76,13 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
 }
 
 /// The x of each lane of a tile's NSUB vectors per row (lane l: column c0 + k·BW + l % BW, from
-/// `xs`, padded to whole 8-column tiles) and which of those columns exist (c < w).
+/// `xs`, padded to whole tiles of kTileCols columns) and which of those columns exist (c < w).
 template <class T, class Arch>
 inline void tile_columns(const T* xs, int c0, int w, typename Simd<T, Arch>::B* xv, unsigned* colbits) noexcept {
     using B = typename Simd<T, Arch>::B;
     constexpr int W = Simd<T, Arch>::W;
-    constexpr int BW = W >= 8 ? 8 : W;
-    for (int k = 0; k < 8 / BW; ++k) {
+    constexpr int BW = VectorShape<W>::cols;
+    for (int k = 0; k < VectorShape<W>::per_tile_row; ++k) {
         alignas(64) T xa[W];
         colbits[k] = 0;
         for (int l = 0; l < W; ++l) {
@@ -108,9 +102,9 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
     using B = typename S::B;
     using M = typename S::M;
     constexpr int W = S::W;
-    constexpr int BW = W >= 8 ? 8 : W;  // columns per vector
-    constexpr int BH = W / BW;          // rows per vector
-    constexpr int NSUB = 8 / BW;        // vectors per tile row
+    constexpr int BW = VectorShape<W>::cols;
+    constexpr int BH = VectorShape<W>::rows;
+    constexpr int NSUB = VectorShape<W>::per_tile_row;
     constexpr unsigned kFull = (1u << W) - 1u;
     const B eps(tl.epsilon), zw(tl.zw), zero(T(0)), minus_one(T(-1)), no_id = S::no_id();
 

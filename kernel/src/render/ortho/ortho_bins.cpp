@@ -54,12 +54,6 @@ void visit(const TileGrid& g, const TileRect& d, Fn&& fn) {
 
 }  // namespace
 
-float float_below(double x) noexcept {
-    float f = float(x);
-    if (double(f) > x) f = std::nextafter(f, -INFINITY);
-    return f;
-}
-
 std::size_t tile_starts(const std::vector<std::uint32_t>& count, int chunks, std::size_t nx,
                         std::vector<std::uint32_t>& start) {
     const std::size_t tiles = start.size() - 1;

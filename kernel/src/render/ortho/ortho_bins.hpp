@@ -10,6 +10,8 @@
 // threads, each over a contiguous chunk of the order with its own counts; a row's list is the
 // chunks' runs in chunk order, i.e. the order itself, whatever the number of threads.
 #include "common/aligned_vector.hpp"
+#include "common/rounding.hpp"
+#include "render/tile_shape.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -18,10 +20,8 @@
 
 namespace lanecast::detail {
 
-/// Pixels per tile, chosen by measurement (README, Performance): 8 columns (one packet row)
-/// by 16 rows. Smaller tiles list each small sphere in more tiles; larger ones test more
-/// spheres per vector.
-inline constexpr int kTileCols = 8;
+/// Rows of an orthographic tile (kTileCols columns, tile_shape.hpp). Smaller tiles list each
+/// small sphere in more tiles; larger ones test more spheres per vector.
 inline constexpr int kTileRows = 16;
 
 /// Below this many spheres the per-sphere binning passes stay on the calling thread: waking a
@@ -104,8 +104,5 @@ std::size_t tile_starts(const std::vector<std::uint32_t>& count, int chunks, std
 /// `row_start[ty]` (rows + 1 entries) = where row ty's list begins. Returns the total.
 std::uint32_t row_cursors(std::vector<std::uint32_t>& cursor, int chunks, std::size_t rows,
                           std::vector<std::uint32_t>& row_start);
-
-/// The largest float <= x (x finite).
-[[nodiscard]] float float_below(double x) noexcept;
 
 }  // namespace lanecast::detail

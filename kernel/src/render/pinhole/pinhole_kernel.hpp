@@ -41,7 +41,7 @@ void pinhole_tile_kernel(const PinholeTile<T>& tl) noexcept {
     using B = typename S::B;
     using M = typename S::M;
     // Lanes per vector; columns and rows per vector; vectors per tile row; all lanes.
-    constexpr int W = S::W, BW = W >= 8 ? 8 : W, BH = W / BW, NSUB = 8 / BW;
+    constexpr int W = S::W, BW = VectorShape<W>::cols, BH = VectorShape<W>::rows, NSUB = VectorShape<W>::per_tile_row;
     constexpr unsigned kFull = (1u << W) - 1u;
     const B ex(tl.ex), ey(tl.ey), ez(tl.ez);
     OrthoTile<T> out{};

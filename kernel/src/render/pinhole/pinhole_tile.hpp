@@ -3,14 +3,15 @@
 // the eye and camera basis (every ray starts at the eye), the spheres that can reach the tile
 // with their eye-only terms hoisted once per view (f = e − c, |f|² − r²), the planes, and where
 // the answers go.
+#include "render/tile_shape.hpp"
 #include "scene/scene_view.hpp"
 
 #include <cstdint>
 
 namespace lanecast::detail {
 
-/// Pixels per pinhole tile: 8 columns (one packet row) by 8 rows.
-inline constexpr int kPinTileCols = 8;
+/// Pixels per pinhole tile: kTileCols columns (tile_shape.hpp) by 8 rows.
+inline constexpr int kPinTileCols = kTileCols;
 inline constexpr int kPinTileRows = 8;
 
 template <class T>
