@@ -8,6 +8,10 @@ option(LANECAST_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 include(python/python_deps.cmake)
 option(LANECAST_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ${lanecast_python_default})
 option(LANECAST_CCACHE "Compile through ccache when it is installed (top-level builds only)" ON)
+# The tool's and the test programs' sources compiled a few to a translation unit: each of their
+# files includes CLI11 or GoogleTest and the scalar reference, whose inline code every unit would
+# otherwise compile again (most of a cold build, and more under the sanitizers).
+option(LANECAST_UNITY_BUILD "Unity builds of the tool and the test programs" ${PROJECT_IS_TOP_LEVEL})
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_CXX_STANDARD 20)

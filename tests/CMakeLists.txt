@@ -4,6 +4,7 @@ include(GoogleTest)
 # lanecast_add_test(<name> <sources>...): one GoogleTest program, every TEST registered with CTest.
 function(lanecast_add_test name)
   add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${LANECAST_UNITY_BUILD})
   target_link_libraries(${name} PRIVATE lanecast::kernel lanecast::scalar_ref GTest::gtest_main lanecast::warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -15,6 +15,7 @@ add_executable(lanecast
   scenes_command.cpp)
 target_link_libraries(lanecast PRIVATE lanecast::scenefile lanecast::kernel CLI11::CLI11 Threads::Threads
   lanecast::warnings)
+set_target_properties(lanecast PROPERTIES UNITY_BUILD ${LANECAST_UNITY_BUILD})  # CLI11 once per unit
 
 if(LANECAST_BUILD_EXAMPLES)
   include(GNUInstallDirs)

@@ -12,28 +12,28 @@ using lanecast::testing::CliTest;
 using lanecast::testing::read_file;
 using lanecast::testing::read_png;
 
-const char* const kRays = "0,0,100,0,0,-1\n300,0,100,0,0,-1\n0,0,0,1,0,0\n";
-const char* const kHits = "0,15\n-1,inf\n0,85\n";
+const char* const kPipeRays = "0,0,100,0,0,-1\n300,0,100,0,0,-1\n0,0,0,1,0,0\n";
+const char* const kPipeHits = "0,15\n-1,inf\n0,85\n";
 
 TEST_F(CliTest, CastRaysFromStdinToStdout) {
-    dir.write("rays.csv", kRays);
+    dir.write("rays.csv", kPipeRays);
     const auto r = run("cast --scene fig3-18-red-sphere --rays - -o - < rays.csv");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.out, kHits);
+    EXPECT_EQ(r.out, kPipeHits);
     EXPECT_EQ(r.err, "");
     // Real pipes on both sides: cat | lanecast | cat.
     const auto piped = run("scenes > /dev/null && cat rays.csv | '" LANECAST_EXE
                            "' cast --scene fig3-18-red-sphere --rays - | cat");
     ASSERT_EQ(piped.status, 0) << piped.err;
-    EXPECT_EQ(piped.out, kHits);
+    EXPECT_EQ(piped.out, kPipeHits);
 }
 
 TEST_F(CliTest, CastSceneFromStdin) {
-    dir.write("rays.csv", kRays);
+    dir.write("rays.csv", kPipeRays);
     dir.write("s.json", R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 85, "color": [1, 0, 0]}]})");
     const auto r = run("cast --scene - --rays rays.csv < s.json");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(r.out, kHits);
+    EXPECT_EQ(r.out, kPipeHits);
 }
 
 TEST_F(CliTest, SceneFromStdinNamesStdinInErrors) {

@@ -12,12 +12,12 @@ namespace {
 using namespace lanecast;
 using namespace lanecast::concurrency;
 
-constexpr std::uint64_t kSeed = 0x5eedb11d;
+constexpr std::uint64_t kBuildSeed = 0x5eedb11d;
 
 /// Thread i's scene: sizes on both sides of the BVH crossover, every acceleration choice.
 SceneBuilder builder_for(int i) {
     constexpr Accel kAccels[] = {Accel::automatic, Accel::none, Accel::bvh};
-    return random_builder(kSeed + std::uint64_t(i), 8 + 70 * i, kAccels[i % 3]);
+    return random_builder(kBuildSeed + std::uint64_t(i), 8 + 70 * i, kAccels[i % 3]);
 }
 
 TEST(ConcurrentBuild, EightThreadsBuildWhatOneThreadBuilds) {
@@ -25,7 +25,7 @@ TEST(ConcurrentBuild, EightThreadsBuildWhatOneThreadBuilds) {
     std::vector<Answers<double>> expected(kThreads), actual(kThreads);
     std::vector<std::vector<Ray<double>>> rays(kThreads);
     for (int i = 0; i < kThreads; ++i) {
-        rays[std::size_t(i)] = random_rays<double>(kSeed + 1000 + std::uint64_t(i), 256);
+        rays[std::size_t(i)] = random_rays<double>(kBuildSeed + 1000 + std::uint64_t(i), 256);
         const auto scene = builder_for(i).build();
         ASSERT_TRUE(scene) << scene.error();
         expected_describe[std::size_t(i)] = scene->describe();
@@ -41,14 +41,14 @@ TEST(ConcurrentBuild, EightThreadsBuildWhatOneThreadBuilds) {
     });
     for (int i = 0; i < kThreads; ++i) {
         EXPECT_EQ(actual_describe[std::size_t(i)], expected_describe[std::size_t(i)]) << "thread " << i;
-        EXPECT_TRUE(same_bits(expected[std::size_t(i)], actual[std::size_t(i)])) << "seed " << kSeed << ", thread " << i;
+        EXPECT_TRUE(same_bits(expected[std::size_t(i)], actual[std::size_t(i)])) << "seed " << kBuildSeed << ", thread " << i;
     }
 }
 
 // One builder shared read-only by every thread (build() is const).
 TEST(ConcurrentBuild, OneBuilderBuiltFromEightThreads) {
-    const SceneBuilder builder = random_builder(kSeed + 7, 150, Accel::bvh);
-    const std::vector<Ray<float>> rays = random_rays<float>(kSeed + 8, 256);
+    const SceneBuilder builder = random_builder(kBuildSeed + 7, 150, Accel::bvh);
+    const std::vector<Ray<float>> rays = random_rays<float>(kBuildSeed + 8, 256);
     const Answers<float> expected = query_all<float>(builder.build().value(), rays);
     std::vector<Answers<float>> actual(kThreads);
     run_together(kThreads, [&](int i) {
@@ -56,7 +56,7 @@ TEST(ConcurrentBuild, OneBuilderBuiltFromEightThreads) {
         if (scene) actual[std::size_t(i)] = query_all<float>(*scene, rays);
     });
     for (int i = 0; i < kThreads; ++i)
-        EXPECT_TRUE(same_bits(expected, actual[std::size_t(i)])) << "seed " << kSeed + 7 << ", thread " << i;
+        EXPECT_TRUE(same_bits(expected, actual[std::size_t(i)])) << "seed " << kBuildSeed + 7 << ", thread " << i;
 }
 
 }  // namespace

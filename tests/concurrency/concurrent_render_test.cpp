@@ -17,7 +17,7 @@ namespace {
 using namespace lanecast;
 using namespace lanecast::concurrency;
 
-constexpr std::uint64_t kSeed = 0x5eedf4a3;
+constexpr std::uint64_t kRenderSeed = 0x5eedf4a3;
 
 /// One render request of a sequence.
 struct Job {
@@ -79,9 +79,9 @@ ViewPlane view(int hres, int vres, double s) {
 /// Two host threads' sequences: growing, shrinking and regrowing views, both precisions, two
 /// scenes of different sizes (the workspace's per-sphere arrays change length), all tracers.
 struct Sequences {
-    Scene small = random_builder(kSeed, 40).build().value();
-    Scene large = random_builder(kSeed + 1, 400).build().value();
-    Scene textbook = random_builder(kSeed + 2, 60).quadratic(Quadratic::textbook).build().value();
+    Scene small = random_builder(kRenderSeed, 40).build().value();
+    Scene large = random_builder(kRenderSeed + 1, 400).build().value();
+    Scene textbook = random_builder(kRenderSeed + 2, 60).quadratic(Quadratic::textbook).build().value();
     std::vector<Job> of(int host) const {
         const Tracer tracers[] = {Tracer::colour, Tracer::depth, Tracer::normal, Tracer::id};
         std::vector<Job> jobs;
@@ -109,7 +109,7 @@ TEST(ConcurrentRender, TwoHostThreadsWithThreeWorkersEach) {
     run_together(2, [&](int h) { actual[h] = render_all(jobs[h]); });
     for (int h = 0; h < 2; ++h)
         for (std::size_t j = 0; j < jobs[h].size(); ++j)
-            EXPECT_TRUE(same_output(expected[h][j], actual[h][j])) << "seed " << kSeed << ", host " << h << ", job " << j;
+            EXPECT_TRUE(same_output(expected[h][j], actual[h][j])) << "seed " << kRenderSeed << ", host " << h << ", job " << j;
 }
 
 TEST(ConcurrentRender, WorkspaceReusedAcrossCallsOnOneThread) {
@@ -118,14 +118,14 @@ TEST(ConcurrentRender, WorkspaceReusedAcrossCallsOnOneThread) {
     const std::vector<Output> expected = render_fresh(jobs);
     const std::vector<Output> actual = render_all(jobs);  // this thread's workspace, every size in turn
     for (std::size_t j = 0; j < jobs.size(); ++j)
-        EXPECT_TRUE(same_output(expected[j], actual[j])) << "seed " << kSeed << ", job " << j;
+        EXPECT_TRUE(same_output(expected[j], actual[j])) << "seed " << kRenderSeed << ", job " << j;
 }
 
 // Scenes above the 4096 spheres from which the binning's per-sphere passes run on the render's
 // threads (bins.cpp, pinhole_bins.cpp: chunked counting sorts, tile rows filled by the thread
 // that renders them), orthographic and pinhole, from two host threads with three workers each.
 TEST(ConcurrentRender, ChunkedBinningOrthographicAndPinhole) {
-    const Scene scene = random_builder(kSeed + 3, 6000).build().value();
+    const Scene scene = random_builder(kRenderSeed + 3, 6000).build().value();
     std::vector<Job> jobs[2];
     for (int host = 0; host < 2; ++host)
         for (int k = 0; k < 4; ++k) {
@@ -145,7 +145,7 @@ TEST(ConcurrentRender, ChunkedBinningOrthographicAndPinhole) {
     run_together(2, [&](int h) { actual[h] = render_all(jobs[h]); });
     for (int h = 0; h < 2; ++h)
         for (std::size_t j = 0; j < jobs[h].size(); ++j)
-            EXPECT_TRUE(same_output(expected[h][j], actual[h][j])) << "seed " << kSeed + 3 << ", host " << h << ", job " << j;
+            EXPECT_TRUE(same_output(expected[h][j], actual[h][j])) << "seed " << kRenderSeed + 3 << ", host " << h << ", job " << j;
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ using lanecast::Ray;
 using lanecast::Scene;
 using lanecast::Vec3;
 
-constexpr int kPacketsPerScene = 300;  // 36,000 rays per direction kind, ~20k active
+constexpr int kCoherentPackets = 300;  // 36,000 rays per direction kind, ~20k active
 
 // Bounds outside the ambiguity band, per direction kind and formulation (default seed,
 // ≈20k active lanes per precision × ISA; in brackets the worst over seeds 1..30):
@@ -35,7 +35,7 @@ Tally sweep_coherent(const Config& c, Metric metric, DirFn&& dir) {
     Tally tally;
     for_each_sweep_scene(c, [&](const Scene& scene, Rng& rng) {
         const Oracle<T> oracle(scene, c.quadratic);
-        for (int k = 0; k < kPacketsPerScene; ++k) {
+        for (int k = 0; k < kCoherentPackets; ++k) {
             const Vec3 d = dir(rng);
             const T dx = T(d.x), dy = T(d.y), dz = T(d.z);
             Ray<T> rays[8];

@@ -15,7 +15,7 @@ template <class T>
 class EquivalenceEpsilon : public ::testing::Test {};
 TYPED_TEST_SUITE(EquivalenceEpsilon, RealTypes, RealTypeNames);
 
-constexpr int kPacketsPerScene = 150;
+constexpr int kEpsilonPackets = 150;
 
 TYPED_TEST(EquivalenceEpsilon, NonDefaultEpsilonMatchesReference) {
     using T = TypeParam;
@@ -30,7 +30,7 @@ TYPED_TEST(EquivalenceEpsilon, NonDefaultEpsilonMatchesReference) {
                 ASSERT_EQ(scene->epsilon(), epsilon);
                 const Oracle<T> oracle(*scene, c.quadratic);
                 Rng rng(s.seed);
-                for (int k = 0; k < kPacketsPerScene; ++k) {
+                for (int k = 0; k < kEpsilonPackets; ++k) {
                     Ray<T> rays[8];
                     for (auto& r : rays) r = to_real<T>(random_ray(rng, *scene));
                     const lanecast::LaneMask mask = sweep_mask(rng, k);

@@ -15,7 +15,7 @@ using lanecast::Ray;
 using lanecast::Scene;
 using lanecast::Vec3;
 
-constexpr int kPacketsPerScene = 300;
+constexpr int kPrecisionPackets = 300;
 
 // Relative t error of the float kernel outside the bands. Its size is set by the band edge:
 // an origin at relative distance 1e-4 from a surface has t ≈ c/(2r) with c = f·f − r² carrying
@@ -79,7 +79,7 @@ TEST(EquivalenceFloatDouble, FloatKernelMatchesDoubleReference) {
             Tally tally;
             for_each_sweep_scene(c, [&](const Scene& scene, Rng& rng) {
                 const Oracle<float> oracle(scene, c.quadratic);
-                for (int k = 0; k < kPacketsPerScene; ++k) {
+                for (int k = 0; k < kPrecisionPackets; ++k) {
                     Ray<float> rays[8];
                     make_rays(e, rng, scene, rays);
                     const std::vector<Hit<float>> got = cast(e, scene, rays);

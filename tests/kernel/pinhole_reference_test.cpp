@@ -36,7 +36,7 @@ bool documented_limit(lanecast::Quadratic q, bool f32, const std::string& camera
     return q == lanecast::Quadratic::textbook && f32 && camera == "far";
 }
 
-const char* const kFigures[] = {"chapter3-opener", "fig3-18-red-sphere", "fig3-20-two-spheres-plane",
+const char* const kReferenceFigures[] = {"chapter3-opener", "fig3-18-red-sphere", "fig3-20-two-spheres-plane",
                                 "fig3-21-two-spheres-plane-300"};
 
 scalar_ref::RenderOutput<double> reference(const lanecast::Scene& scene, const lanecast::ViewPlane& vp,
@@ -77,7 +77,7 @@ Mismatch compare(const lanecast::Frame& f, const lanecast::Image8& img, const sc
 }
 
 TEST(PinholeReference, FiguresMatchTheReferenceExceptAtSilhouettes) {
-    for (const char* figure : kFigures)
+    for (const char* figure : kReferenceFigures)
         for (auto q : {lanecast::Quadratic::stable, lanecast::Quadratic::textbook}) {
             auto desc = lanecast::scenefile::load_builtin(figure);
             ASSERT_TRUE(desc.has_value()) << desc.error();

@@ -7,8 +7,8 @@
 namespace lctest {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kViewNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kViewInf = std::numeric_limits<double>::infinity();
 
 struct BadView {
     lanecast::ViewPlane vp;
@@ -28,11 +28,11 @@ std::vector<BadView> bad_views() {
     add([](auto& v) { v.hres = -3; }, res);
     add([](auto& v) { v.vres = -1; }, res);
     add([](auto& v) { v.hres = 1 << 15, v.vres = 1 << 15; }, "view_plane: more than 2^28 pixels");
-    for (const double s : {0.0, -1.0, kNaN, kInf})
+    for (const double s : {0.0, -1.0, kViewNaN, kViewInf})
         add([s](auto& v) { v.pixel_size = s; }, "view_plane: pixel_size must be finite and > 0");
-    for (const double g : {0.0, -2.2, kNaN, kInf})
+    for (const double g : {0.0, -2.2, kViewNaN, kViewInf})
         add([g](auto& v) { v.gamma = g; }, "view_plane: gamma must be finite and > 0");
-    for (const double z : {kNaN, kInf, -kInf}) add([z](auto& v) { v.zw = z; }, "view_plane: zw must be finite");
+    for (const double z : {kViewNaN, kViewInf, -kViewInf}) add([z](auto& v) { v.zw = z; }, "view_plane: zw must be finite");
     return out;
 }
 
