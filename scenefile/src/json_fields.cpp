@@ -12,6 +12,8 @@ std::string prefix(const std::string& where) { return where.empty() ? std::strin
 
 }  // namespace
 
+std::string json_quoted(const std::string& text) { return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 ObjectReader::ObjectReader(const Json& value, std::string where)
     : object_(value), where_(std::move(where)) {
     if (!value.is_object())
@@ -23,7 +25,7 @@ void ObjectReader::only_keys(std::initializer_list<std::string_view> allowed) co
     for (const auto& item : object_.items()) {
         bool known = false;
         for (std::string_view k : allowed) known = known || k == item.key();
-        if (!known) throw FieldError{prefix(where_) + "unknown key \"" + item.key() + "\""};
+        if (!known) throw FieldError{prefix(where_) + "unknown key " + json_quoted(item.key())};
     }
 }
 

@@ -13,6 +13,10 @@ namespace lanecast::scenefile::detail {
 
 using Json = nlohmann::json;
 
+/// `text` as a JSON string: quoted, control characters escaped, invalid UTF-8 replaced, so that a
+/// message naming a key or value from the file stays on one line.
+[[nodiscard]] std::string json_quoted(const std::string& text);
+
 /// Thrown by the readers below and caught in parse_scene, which turns it into an Expected
 /// error; it never leaves the library. `message` is e.g. "objects[3]: radius: expected a number".
 struct FieldError {

@@ -24,7 +24,7 @@ Json parse_json(std::string_view text) {
         if (event == Json::parse_event_t::object_start) open_objects.emplace_back();
         if (event == Json::parse_event_t::object_end) open_objects.pop_back();
         if (event == Json::parse_event_t::key && !open_objects.back().insert(parsed.get<std::string>()).second)
-            throw FieldError{"duplicate key \"" + parsed.get<std::string>() + "\""};
+            throw FieldError{"duplicate key " + detail::json_quoted(parsed.get<std::string>())};
         return true;
     };
     return Json::parse(text.begin(), text.end(), callback);
@@ -72,7 +72,7 @@ Camera read_camera(const ObjectReader& r) {
         r.only_keys({"type"});
         return c;
     }
-    if (type != "pinhole") r.fail("type", "expected \"orthographic\" or \"pinhole\", got \"" + type + "\"");
+    if (type != "pinhole") r.fail("type", "expected \"orthographic\" or \"pinhole\", got " + detail::json_quoted(type));
     r.only_keys({"type", "eye", "look_at", "up", "distance", "zoom"});
     c.projection = Projection::pinhole;
     c.pinhole.eye = r.vec3("eye");
@@ -93,7 +93,7 @@ void add_object(const ObjectReader& r, SceneBuilder& builder) {
         r.only_keys({"type", "point", "normal", "color"});
         builder.add(PlaneDesc{r.vec3("point"), r.vec3("normal"), r.color("color")});
     } else {
-        r.fail("type", "expected \"sphere\" or \"plane\", got \"" + type + "\"");
+        r.fail("type", "expected \"sphere\" or \"plane\", got " + detail::json_quoted(type));
     }
 }
 

@@ -58,7 +58,7 @@ INSTANTIATE_TEST_SUITE_P(Messages, NpyHeaderError, ::testing::Values(
     BadDict{"{'descr': '<f8', 'fortran_order': False, 'shape': (-5, 6)}", "shape: expected a tuple of integers"},
     BadDict{"['descr']", "expected a dict"}),
     // Stable names: the case's index (its fields are pointers, which change per build).
-    [](const ::testing::TestParamInfo<BadDict>& info) { return "case" + std::to_string(info.index); });
+    [](const ::testing::TestParamInfo<BadDict>& p) { return "case" + std::to_string(p.index); });
 
 TEST(NpyHeader, WrittenHeaderIsPaddedTo64AndReadable) {
     for (std::size_t rows : {0ul, 7ul, 123456789ul}) {

@@ -155,7 +155,11 @@ INSTANTIATE_TEST_SUITE_P(Messages, SceneFileError, ::testing::Values(
              "f.json: camera: distance must be finite and > 0"},
     BadScene{R"({"objects": [], "camera": {"type": "pinhole", "eye": [0, 0, 5], "look_at": [0, 0, 0], "distance": 1, "zoom": -1}})",
              "f.json: camera: zoom must be finite and > 0"},
-    BadScene{R"({"objects": [], "camera": 3})", "f.json: camera: expected an object"}),
+    BadScene{R"({"objects": [], "camera": 3})", "f.json: camera: expected an object"},
+    // A key holding an escaped newline is written escaped, on one line (found by fuzz_scene_json).
+    BadScene{"{\"N8l\\necat9s\": []}\n\n", "f.json: unknown key \"N8l\\necat9s\""},
+    BadScene{"{\"objects\": [], \"a\\nb\": 1, \"a\\nb\": 2}", "f.json: duplicate key \"a\\nb\""},
+    BadScene{"{\"objects\": [{\"type\": \"cone\\n\"}]}", "f.json: objects[0]: type: expected \"sphere\" or \"plane\", got \"cone\\n\""}),
     scene_case_name);
 
 std::vector<double> xyz(const lanecast::Vec3& v) { return {v.x, v.y, v.z}; }
