@@ -1,8 +1,9 @@
-# The ISAs compiled into the kernel (docs/design.md §1). Each ISA is two SIMD files holding the
-# same templates; the run-time pick (src/isa/isa.cpp) chooses among the compiled ISAs the CPU
-# runs. "host" compiles only the widest ISA the configuring machine runs (from /proc/cpuinfo):
-# the sanitizer and fuzzer presets use it, since their build time is mostly these files, and
-# the Release build covers every ISA.
+# The ISAs compiled into the kernel (docs/design.md §1). Each ISA is three SIMD files holding the
+# same templates: the query kernels of each precision (apart, so that the two largest files of
+# the build compile in parallel) and the pinhole tiles. The run-time pick (src/isa/isa.cpp)
+# chooses among the compiled ISAs the CPU runs. "host" compiles only the widest ISA the
+# configuring machine runs (from /proc/cpuinfo): the sanitizer and fuzzer presets use it, since
+# their build time is mostly these files, and the Release build covers every ISA.
 set(LANECAST_ISAS "sse4.2;avx2;avx512" CACHE STRING
     "ISAs compiled into the kernel: a list of sse4.2, avx2, avx512; or host (the widest this machine runs)")
 
@@ -37,7 +38,7 @@ foreach(isa IN ITEMS sse4.2 avx2 avx512)
   set(stem ${lanecast_isa_stem_${isa}})
   if(isa IN_LIST lanecast_isas)
     set(lanecast_compiled_${stem} true)
-    set(files src/isa/isa_${stem}.cpp src/isa/pinhole_isa_${stem}.cpp)
+    set(files src/isa/isa_${stem}_f32.cpp src/isa/isa_${stem}_f64.cpp src/isa/pinhole_isa_${stem}.cpp)
     set_source_files_properties(${files} PROPERTIES COMPILE_OPTIONS "${lanecast_isa_flags_${isa}}")
     list(APPEND lanecast_isa_sources ${files})
   else()

@@ -1,10 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Test programs are glue around the libraries they test (the kernel keeps its own optimization
+# level in liblanecast): in the optimized builds they compile at -O1, which halves their compile
+# time (kernel_semantics_test under ASan+UBSan: 81 s of CPU at -O2, 44 s at -O1). Debug keeps -O0.
+set(lanecast_test_optimization $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+
 # lanecast_add_test(<name> <sources>...): one GoogleTest program, every TEST registered with CTest.
 function(lanecast_add_test name)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ${LANECAST_UNITY_BUILD})
+  target_compile_options(${name} PRIVATE ${lanecast_test_optimization})
   target_link_libraries(${name} PRIVATE lanecast::kernel lanecast::scalar_ref GTest::gtest_main lanecast::warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

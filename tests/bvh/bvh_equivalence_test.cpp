@@ -4,6 +4,7 @@
 // precision, formulation and ISA. Seeded; a failure prints the seed, the ray and the lane.
 #include "bvh_scenes.hpp"
 #include "packets.hpp"
+#include "sanitized.hpp"
 
 #include <gtest/gtest.h>
 
@@ -133,8 +134,8 @@ void run_case(int spheres, int planes, int rays_per_scene, std::uint64_t salt) {
 TYPED_TEST(BvhEquivalence, SmallScenes) {
     for (int n : {1, 2, 7, 9, 17, 33}) run_case<TypeParam>(n, n % 3, 256, 0x51ull * std::uint64_t(n));
 }
-TYPED_TEST(BvhEquivalence, StressSceneWithPlanes) { run_case<TypeParam>(2000, 4, 2048, 0xB7Full); }
-TYPED_TEST(BvhEquivalence, StressSceneSpheresOnly) { run_case<TypeParam>(5000, 0, 2048, 0xC0FFEEull); }
+TYPED_TEST(BvhEquivalence, StressSceneWithPlanes) { run_case<TypeParam>(2000, 4, sanitized_count(2048), 0xB7Full); }
+TYPED_TEST(BvhEquivalence, StressSceneSpheresOnly) { run_case<TypeParam>(5000, 0, sanitized_count(2048), 0xC0FFEEull); }
 
 // Exactly duplicated spheres everywhere: every hit is an exact tie, the lowest id must win.
 TYPED_TEST(BvhEquivalence, DuplicatesTieToLowerId) {

@@ -1,6 +1,8 @@
 // Every failure the library returns carries the ErrorCode a host branches on (docs/design.md
 // §15): one named case per code and failure site, exact expectations. Out-of-memory cases run
 // in a child process whose address space is capped just above what it already uses.
+#include "sanitized.hpp"
+
 #include <lanecast/lanecast.hpp>
 
 #include <gtest/gtest.h>
@@ -17,6 +19,7 @@
 namespace {
 
 using lanecast::ErrorCode;
+using lctest::kSanitized;
 using lanecast::PlaneDesc;
 using lanecast::Precisions;
 using lanecast::SceneBuilder;
@@ -25,19 +28,8 @@ using lanecast::SphereDesc;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Sanitizers reserve terabytes of address space up front and abort rather than fail an
-// allocation, so an address-space cap says nothing about the library under them.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+// Sanitizers (kSanitized, sanitized.hpp) reserve terabytes of address space up front and abort
+// rather than fail an allocation, so an address-space cap says nothing about the library under them.
 
 void expect_code(const lanecast::Expected<lanecast::Scene>& scene, ErrorCode want, const std::string& message) {
     ASSERT_FALSE(scene.has_value()) << "expected " << lanecast::to_string(want);

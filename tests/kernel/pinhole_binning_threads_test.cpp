@@ -4,6 +4,7 @@
 // the 4096 from which those passes run in parallel, and above the BVH crossover, so the sphere
 // arrays are in leaf order, not id order.
 #include "render_support.hpp"
+#include "sanitized.hpp"
 
 #include <scenefile/random_scene.hpp>
 
@@ -40,8 +41,9 @@ TYPED_TEST(PinholeBinningThreads, EveryThreadCountGivesTheSameBits) {
 // (each ray passes hundreds of spheres), and the eye moved into the cube (spheres around it,
 // straddling its plane and behind it).
 TYPED_TEST(PinholeBinningThreads, EqualsUnbinnedAtAnyThreadCount) {
-    lanecast::ViewPlane vp;
-    vp.hres = 50, vp.vres = 40, vp.pixel_size = 4;
+    lanecast::ViewPlane full;
+    full.hres = 50, full.vres = 40, full.pixel_size = 4;
+    const lanecast::ViewPlane vp = sanitized_view(full);
     for (const lanecast::Vec3 eye : {lanecast::Vec3{0, 0, 300}, lanecast::Vec3{3, -2, -60}}) {
         SCOPED_TRACE("eye z " + std::to_string(eye.z));
         lanecast::RenderOptions opt = pinhole(precision_of<TypeParam>(), 1, false);

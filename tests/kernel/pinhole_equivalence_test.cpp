@@ -3,6 +3,7 @@
 // figure_cameras, float and double, both formulations, binned and unbinned, 1 and 2 threads.
 #include "pinhole_support.hpp"
 #include "render_support.hpp"
+#include "sanitized.hpp"
 
 #include <scenefile/builtin_scenes.hpp>
 
@@ -31,20 +32,21 @@ TEST_P(PinholeEquivalence, RenderEqualsPacketPathOnTheSameRays) {
     ASSERT_TRUE(desc.has_value()) << desc.error();
     auto scene = lanecast::scenefile::build_scene(*desc, lanecast::Precisions::both, c.quadratic);
     ASSERT_TRUE(scene.has_value()) << scene.error();
+    const lanecast::ViewPlane view = sanitized_view(desc->view);
     for (const NamedCamera& cam : figure_cameras()) {
         lanecast::RenderOptions opt;
         opt.camera = {lanecast::Projection::pinhole, cam.camera};
         for (auto p : {lanecast::Precision::f32, lanecast::Precision::f64}) {
             opt.precision = p;
             const lanecast::Frame want = p == lanecast::Precision::f32
-                                             ? packet_path_frame<float>(*scene, desc->view, cam.camera)
-                                             : packet_path_frame<double>(*scene, desc->view, cam.camera);
+                                             ? packet_path_frame<float>(*scene, view, cam.camera)
+                                             : packet_path_frame<double>(*scene, view, cam.camera);
             for (bool binning : {true, false})
                 for (int threads : {1, 2}) {
                     opt.binning = binning, opt.threads = threads;
                     const std::string what = c.figure + " camera " + cam.name + (p == lanecast::Precision::f32 ? " float" : " double") +
                                              (binning ? " binned" : " unbinned") + " threads " + std::to_string(threads);
-                    const lanecast::Frame got = render_or_fail(*scene, desc->view, opt);
+                    const lanecast::Frame got = render_or_fail(*scene, view, opt);
                     EXPECT_EQ(count_differences(got, want, what), 0) << what;
                 }
         }

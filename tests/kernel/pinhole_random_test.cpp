@@ -5,6 +5,7 @@
 // far, huge and near, so the projected-sphere binning meets every case it must handle.
 #include "pinhole_support.hpp"
 #include "render_support.hpp"
+#include "sanitized.hpp"
 #include "rng.hpp"
 #include "test_config.hpp"
 
@@ -47,7 +48,7 @@ TEST(PinholeRandom, BinnedAndUnbinnedEqualThePacketPath) {
     const std::uint64_t seed = test_seed();
     const int counts[] = {1, 7, 9, 17, 200, 2000};
     for (lanecast::Isa isa : lanecast::supported_isas())
-        for (int k = 0; k < 24; ++k) {
+        for (int k = 0; k < sanitized_count(24, 2); ++k) {
             Rng rng(seed + std::uint64_t(k));
             View v = random_view(rng, counts[k % 6]);
             auto scene = v.builder.isa(isa).build();

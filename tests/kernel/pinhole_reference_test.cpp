@@ -6,6 +6,7 @@
 #include "oracle.hpp"
 #include "pinhole_support.hpp"
 #include "render_support.hpp"
+#include "sanitized.hpp"
 
 #include <scenefile/builtin_scenes.hpp>
 
@@ -83,8 +84,9 @@ TEST(PinholeReference, FiguresMatchTheReferenceExceptAtSilhouettes) {
             ASSERT_TRUE(desc.has_value()) << desc.error();
             auto scene = lanecast::scenefile::build_scene(*desc, lanecast::Precisions::both, q);
             ASSERT_TRUE(scene.has_value()) << scene.error();
+            const lanecast::ViewPlane view = sanitized_view(desc->view);
             for (const NamedCamera& cam : figure_cameras()) {
-                const auto ref = reference(*scene, desc->view, cam.camera, q);
+                const auto ref = reference(*scene, view, cam.camera, q);
                 for (auto p : {lanecast::Precision::f32, lanecast::Precision::f64}) {
                     const bool f32 = p == lanecast::Precision::f32;
                     const std::string what = std::string(figure) + (q == lanecast::Quadratic::stable ? " stable" : " textbook") +
@@ -92,9 +94,9 @@ TEST(PinholeReference, FiguresMatchTheReferenceExceptAtSilhouettes) {
                     lanecast::RenderOptions opt;
                     opt.precision = p;
                     opt.camera = {lanecast::Projection::pinhole, cam.camera};
-                    const lanecast::Frame f = render_or_fail(*scene, desc->view, opt);
+                    const lanecast::Frame f = render_or_fail(*scene, view, opt);
                     lanecast::Image8 img;
-                    ASSERT_EQ(lanecast::render_image(img, *scene, desc->view, opt), lanecast::Status::ok);
+                    ASSERT_EQ(lanecast::render_image(img, *scene, view, opt), lanecast::Status::ok);
                     ASSERT_EQ(f.id.size(), ref.id.size());
                     const Mismatch m = compare(f, img, ref);
                     const bool stable = q == lanecast::Quadratic::stable;

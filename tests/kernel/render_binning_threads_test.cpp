@@ -6,6 +6,7 @@
 // exit stays exact where the cached order (cz + r in double) and the keys (fz − r in float)
 // disagree.
 #include "render_support.hpp"
+#include "sanitized.hpp"
 
 #include <scenefile/random_scene.hpp>
 
@@ -48,7 +49,7 @@ TYPED_TEST(RenderBinningThreads, EqualsUnbinnedAtAnyThreadCount) {
     whole.hres = 50, whole.vres = 40, whole.pixel_size = 4, whole.zw = 100;
     lanecast::ViewPlane cut = whole;
     cut.hres = 37, cut.vres = 23, cut.pixel_size = 1.5, cut.zw = 0;
-    for (const lanecast::ViewPlane& vp : {whole, cut}) {
+    for (const lanecast::ViewPlane& vp : {sanitized_view(whole), sanitized_view(cut)}) {
         SCOPED_TRACE("zw " + std::to_string(vp.zw));
         const Frame unbinned = render_with<T>(vp, 1, false);
         EXPECT_GT(hits_in(unbinned), long(vp.hres) * vp.vres / 2);

@@ -7,6 +7,7 @@
 // rounding the reference does not); their bytes may differ by 1 where (int)(255 c) truncates
 // across an integer.
 #include "render_support.hpp"
+#include "sanitized.hpp"
 #include "tally.hpp"
 
 #include <scenefile/builtin_scenes.hpp>
@@ -43,7 +44,7 @@ std::vector<Case> cases(lanecast::Quadratic q) {
         EXPECT_TRUE(desc.has_value()) << desc.error();
         auto scene = lanecast::scenefile::build_scene(*desc, lanecast::Precisions::both, q);
         EXPECT_TRUE(scene.has_value()) << scene.error();
-        out.push_back({name, std::move(scene).value(), desc->view});
+        out.push_back({name, std::move(scene).value(), sanitized_view(desc->view)});
     }
     // Out-of-gamut colours (components up to 3) so that both tone maps act.
     Rng rng(test_seed());

@@ -85,10 +85,10 @@ Expected<Isa> resolve_isa(Isa requested) {
 // named only in a discarded branch, which needs no definition.
 KernelSet kernels_for_isa(Isa isa) noexcept {
     if constexpr (kCompiledAvx512)
-        if (isa == Isa::avx512) return kernels_avx512();
+        if (isa == Isa::avx512) return {kernels_avx512_f32(), kernels_avx512_f64()};
     if constexpr (kCompiledAvx2)
-        if (isa == Isa::avx2) return kernels_avx2();
-    if constexpr (kCompiledSse42) return kernels_sse42();
+        if (isa == Isa::avx2) return {kernels_avx2_f32(), kernels_avx2_f64()};
+    if constexpr (kCompiledSse42) return {kernels_sse42_f32(), kernels_sse42_f64()};
     std::abort();  // unreachable: a resolved ISA is compiled
 }
 

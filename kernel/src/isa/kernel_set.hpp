@@ -1,5 +1,5 @@
 #pragma once
-// The table of kernels one ISA provides. Each isa_*.cpp fills one; the scene picks the entries
+// The table of kernels one ISA provides. Each isa_*.cpp fills one precision's half; the scene picks the entries
 // for its variant (what it holds, which formulation) once, at build time.
 #include "common/variant.hpp"
 #include "render/ortho/ortho_tile.hpp"
@@ -41,8 +41,12 @@ struct KernelSet {
     KernelsFor<double> f64;
 };
 
-KernelSet kernels_sse42() noexcept;
-KernelSet kernels_avx2() noexcept;
-KernelSet kernels_avx512() noexcept;
+/// One ISA's kernels for one precision, each in its own file (isa_<isa>_<f32|f64>.cpp).
+KernelsFor<float> kernels_sse42_f32() noexcept;
+KernelsFor<double> kernels_sse42_f64() noexcept;
+KernelsFor<float> kernels_avx2_f32() noexcept;
+KernelsFor<double> kernels_avx2_f64() noexcept;
+KernelsFor<float> kernels_avx512_f32() noexcept;
+KernelsFor<double> kernels_avx512_f64() noexcept;
 
 }  // namespace lanecast::detail
