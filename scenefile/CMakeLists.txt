@@ -25,6 +25,7 @@ add_library(lanecast_scenefile STATIC
   src/temp_cleanup.cpp
   src/text_file.cpp
   src/json_fields.cpp
+  src/scene_sax.cpp
   src/scene_file.cpp
   src/builtin_scenes.cpp
   src/random_scene.cpp

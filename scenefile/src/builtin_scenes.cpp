@@ -84,8 +84,8 @@ Expected<SceneDescription> load_builtin(std::string_view name) {
                                                "\" (not a file; built-in scenes: " + list + ")");
 }
 
-Expected<SceneDescription> load_scene(const std::string& name_or_path) {
-    return is_file_name(name_or_path) ? load_scene_file(name_or_path) : load_builtin(name_or_path);
+Expected<SceneDescription> load_scene(const std::string& name_or_path, const SceneLimits& limits) {
+    return is_file_name(name_or_path) ? load_scene_file(name_or_path, limits) : load_builtin(name_or_path);
 }
 
 }  // namespace lanecast::scenefile

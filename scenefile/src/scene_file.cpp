@@ -2,12 +2,13 @@
 #include <scenefile/text_file.hpp>
 
 #include "json_fields.hpp"
+#include "scene_sax.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <new>
-#include <set>
-#include <vector>
+#include <optional>
+#include <utility>
 
 namespace lanecast::scenefile {
 namespace {
@@ -16,28 +17,8 @@ using detail::FieldError;
 using detail::Json;
 using detail::ObjectReader;
 
-/// Parses strictly: nlohmann keeps the last of duplicate keys silently, so the parser
-/// callback tracks the keys of every open object and rejects a repeat.
-Json parse_json(std::string_view text) {
-    std::vector<std::set<std::string>> open_objects;
-    auto callback = [&](int, Json::parse_event_t event, Json& parsed) {
-        if (event == Json::parse_event_t::object_start) open_objects.emplace_back();
-        if (event == Json::parse_event_t::object_end) open_objects.pop_back();
-        if (event == Json::parse_event_t::key && !open_objects.back().insert(parsed.get<std::string>()).second)
-            throw FieldError{"duplicate key " + detail::json_quoted(parsed.get<std::string>())};
-        return true;
-    };
-    return Json::parse(text.begin(), text.end(), callback);
-}
-
-/// "[json.exception.parse_error.101] parse error at line 3, column 6: syntax error ..." →
-/// "line 3, column 6: syntax error ...".
-std::string tidy_json_message(std::string message) {
-    const auto bracket = message.find("] ");
-    if (message.starts_with("[json.exception.") && bracket != std::string::npos) message.erase(0, bracket + 2);
-    if (message.starts_with("parse error at ")) message.erase(0, 15);
-    return message;
-}
+/// A scene is text: bytes after a NUL would be invisible to anything reading it as a C string.
+TextRules text_rules(const SceneLimits& limits) { return {.max_bytes = limits.max_bytes, .refuse_nul = true}; }
 
 Color non_negative_color(const ObjectReader& r, const char* key) {
     const Color c = r.color(key);
@@ -97,12 +78,11 @@ void add_object(const ObjectReader& r, SceneBuilder& builder) {
     }
 }
 
-SceneDescription describe(const Json& root, const std::string& origin) {
+/// The top-level keys of `root`; the objects went to `d.builder` while parsing.
+void describe(const Json& root, SceneDescription& d) {
     const ObjectReader top(root, "");
     top.only_keys({"name", "source", "view_plane", "camera", "background", "epsilon", "objects"});
-    SceneDescription d;
-    d.origin = origin;
-    d.name = top.text("name", origin == "<stdin>" ? "stdin" : std::filesystem::path(origin).stem().string());
+    d.name = top.text("name", d.origin == "<stdin>" ? "stdin" : std::filesystem::path(d.origin).stem().string());
     d.source = top.text("source", "");
     if (top.has("view_plane")) d.view = read_view_plane(ObjectReader(top.require("view_plane"), "view_plane"));
     if (top.has("camera")) d.camera = read_camera(ObjectReader(top.require("camera"), "camera"));
@@ -110,33 +90,51 @@ SceneDescription describe(const Json& root, const std::string& origin) {
     const double epsilon = top.number("epsilon", 1e-6);
     if (!(std::isfinite(epsilon) && epsilon >= 0)) top.fail("epsilon", "must be >= 0");
     d.builder.epsilon(epsilon);
-    const Json& objects = top.require("objects");
-    if (!objects.is_array()) top.fail("objects", "expected an array");
-    for (std::size_t i = 0; i < objects.size(); ++i)
-        add_object(ObjectReader(objects[i], "objects[" + std::to_string(i) + "]"), d.builder);
-    d.object_count = objects.size();
+    if (!top.require("objects").is_array()) top.fail("objects", "expected an array");
+}
+
+/// Each object is added to the builder as the parser completes it. The first bad object's error
+/// waits until the parse and the top-level keys pass, so that errors come in the order a reader
+/// checks them: the JSON text, the top level, then objects[0], objects[1], ...
+SceneDescription read_scene(std::string_view text, const std::string& origin, const SceneLimits& limits) {
+    SceneDescription d;
+    d.origin = origin;
+    std::optional<FieldError> object_error;
+    const auto add = [&](const Json& element, std::size_t i) {
+        if (object_error) return;
+        try {
+            add_object(ObjectReader(element, "objects[" + std::to_string(i) + "]"), d.builder);
+        } catch (FieldError& e) {
+            object_error = std::move(e);
+        }
+    };
+    const auto doc = detail::parse_streamed(text, limits.max_objects, add);
+    describe(doc.root, d);
+    if (object_error) throw std::move(*object_error);
+    d.object_count = doc.streamed;
     return d;
 }
 
 }  // namespace
 
-Expected<SceneDescription> parse_scene(std::string_view json_text, const std::string& origin) {
+Expected<SceneDescription> parse_scene(std::string_view json_text, const std::string& origin,
+                                       const SceneLimits& limits) {
     using Result = Expected<SceneDescription>;
+    if (const std::string err = check_text(json_text, text_rules(limits)); !err.empty())
+        return Result::failure(origin + ": " + err);
     try {
-        return describe(parse_json(json_text), origin);
+        return read_scene(json_text, origin, limits);
     } catch (const FieldError& e) {
         return Result::failure(origin + ": " + e.message);
-    } catch (const Json::exception& e) {
-        return Result::failure(origin + ": " + tidy_json_message(e.what()));
     } catch (const std::bad_alloc&) {
         return Result::failure(origin + ": out of memory");
     }
 }
 
-Expected<SceneDescription> load_scene_file(const std::string& path) {
-    const auto text = read_text_file(path);
+Expected<SceneDescription> load_scene_file(const std::string& path, const SceneLimits& limits) {
+    const auto text = read_text_file(path, text_rules(limits));
     if (!text) return Expected<SceneDescription>::failure(text.code(), text.error());
-    return parse_scene(*text, input_name(path));
+    return parse_scene(*text, input_name(path), limits);
 }
 
 Expected<Scene> build_scene(const SceneDescription& desc, Precisions precisions, Quadratic quadratic,

@@ -18,7 +18,7 @@ namespace lanecast::scenefile {
 [[nodiscard]] Expected<SceneDescription> load_builtin(std::string_view name);
 
 /// Standard input for "-"; a file if `name_or_path` ends in ".json" or names an existing
-/// file; else a built-in scene (whose origin is "built-in scene NAME").
-[[nodiscard]] Expected<SceneDescription> load_scene(const std::string& name_or_path);
+/// file; else a built-in scene (whose origin is "built-in scene NAME"). `limits` apply to files.
+[[nodiscard]] Expected<SceneDescription> load_scene(const std::string& name_or_path, const SceneLimits& limits = {});
 
 }  // namespace lanecast::scenefile

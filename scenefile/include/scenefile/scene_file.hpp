@@ -6,6 +6,7 @@
 #include <lanecast/status.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -22,6 +23,16 @@ struct SceneDescription {
     std::size_t object_count = 0;  ///< number of objects added to `builder`
 };
 
+/// How big a scene file may be (docs/design.md §17). The defaults take a JSON file of 10^7
+/// spheres written compactly (about 100 bytes each); beyond them a file is refused with
+/// "s.json: larger than the limit of 1073741824 bytes" or "s.json: objects: more than the limit
+/// of 10000000 objects" before it is read whole or parsed. `lanecast --max-scene-bytes` and
+/// `--max-scene-objects` raise them.
+struct SceneLimits {
+    std::uint64_t max_bytes = std::uint64_t{1} << 30;  ///< the file's size: 1 GiB
+    std::uint64_t max_objects = 10'000'000;            ///< elements of "objects"
+};
+
 /// Parses a scene from JSON text. Format (every key but "objects" optional):
 ///   name, source: strings; epsilon: number >= 0 (default 1e-6); background: [r,g,b] >= 0;
 ///   view_plane: {hres, vres: integers > 0; pixel_size, gamma: numbers > 0; zw: number};
@@ -31,16 +42,20 @@ struct SceneDescription {
 ///   objects: array of {"type":"sphere", center:[x,y,z], radius, color:[r,g,b]} or
 ///            {"type":"plane", point:[x,y,z], normal:[x,y,z], color:[r,g,b]} — all four
 ///            keys of an object are required.
-/// Unknown keys, duplicate keys, wrong types and wrong array lengths are errors. The error is
-/// one line starting with "ORIGIN: ", e.g. "s.json: line 3, column 6: syntax error ...",
-/// "s.json: objects[3]: radius: expected a number", "s.json: view_plane: unknown key \"hress\"".
-/// Never throws.
-[[nodiscard]] Expected<SceneDescription> parse_scene(std::string_view json_text,
-                                                     const std::string& origin);
+/// Unknown keys, duplicate keys, wrong types and wrong array lengths are errors, and so is a
+/// NUL byte anywhere ("s.json: NUL byte at offset 57", 0-based) or a text beyond `limits`. The
+/// error is one line starting with "ORIGIN: ", e.g. "s.json: line 3, column 6: syntax error ...",
+/// "s.json: objects[3]: radius: expected a number", "s.json: view_plane: unknown key \"hress\"";
+/// the first one in this order: the JSON text, the top-level keys, objects in file order.
+/// Time and memory are linear in the text's size: each object is added to `builder` when
+/// parsed, and only then is the next one read. Never throws.
+[[nodiscard]] Expected<SceneDescription> parse_scene(std::string_view json_text, const std::string& origin,
+                                                     const SceneLimits& limits = {});
 
 /// Reads the file at `path` ("-" = standard input, origin "<stdin>", default name "stdin")
-/// and parses it with origin = path. Never throws.
-[[nodiscard]] Expected<SceneDescription> load_scene_file(const std::string& path);
+/// and parses it with origin = path. A file beyond `limits.max_bytes` is refused before it is
+/// read whole, and a NUL byte as soon as the block holding it is read. Never throws.
+[[nodiscard]] Expected<SceneDescription> load_scene_file(const std::string& path, const SceneLimits& limits = {});
 
 /// Builds `desc.builder` with the given settings. Validation errors of SceneBuilder::build are
 /// returned as "ORIGIN: object 2 (plane): normal: must be non-zero and finite".
