@@ -16,12 +16,13 @@ inline constexpr int kExitError = 2;
 /// Prints "lanecast: MESSAGE" (newlines flattened to spaces) on stderr; returns kExitError.
 int fail(std::string message);
 
-/// --scene, --precision, --quadratic, --isa.
+/// --scene, --precision, --quadratic, --isa, --max-scene-bytes, --max-scene-objects.
 struct SceneOptions {
     std::string scene = "chapter3-opener";
     std::string precision = "float";
     std::string quadratic = "stable";
     std::string isa = "best";
+    scenefile::SceneLimits limits;
 };
 
 /// Adds the SceneOptions flags to `cmd`; `--scene` is mandatory when `scene_required`.
