@@ -3,6 +3,8 @@ find_package(PNG REQUIRED)
 # Unit tests of the scene-file library (parsing, built-ins, CSV, atomic output, PNG).
 lanecast_add_test(scenefile_test
   scene_file_test.cpp
+  scene_limits_test.cpp
+  scene_load_time_test.cpp
   builtin_scenes_test.cpp
   rays_csv_test.cpp
   atomic_file_test.cpp
