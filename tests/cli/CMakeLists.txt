@@ -23,6 +23,7 @@ if(TARGET lanecast)
     cli_render_test.cpp
     cli_cast_test.cpp
     cli_errors_test.cpp
+    cli_scene_limits_test.cpp
     cli_pipe_test.cpp
     cli_npy_test.cpp
     cli_memory_test.cpp
