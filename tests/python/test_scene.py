@@ -76,6 +76,19 @@ def test_load_scene_errors_are_the_loaders(tmp_path):
         lanecast.load_scene("no-such-scene")
 
 
+def test_load_scene_refuses_nul_bytes(tmp_path):
+    good = tmp_path / "good.json"
+    good.write_text('{"objects": []}')
+    assert len(lanecast.load_scene(str(good))) == 0
+    # The C library would open good.json for this path.
+    with pytest.raises(ValueError, match="good.json: a path cannot hold a NUL byte"):
+        lanecast.load_scene(str(good) + "\0.bak")
+    nul = tmp_path / "nul.json"
+    nul.write_bytes(b'{"objects": []}\0garbage')
+    with pytest.raises(ValueError, match="nul.json: NUL byte at offset 15"):
+        lanecast.load_scene(str(nul))
+
+
 def test_load_scene_reads_files_and_built_in_names():
     from_file = lanecast.load_scene(str(SCENES / "chapter3-opener.json"))
     assert from_file.name == "chapter3-opener" and len(from_file) == 35
