@@ -3,16 +3,34 @@
 /// The NumPy .npy format (format versions 1.0, 2.0, 3.0: the magic "\x93NUMPY", two version
 /// bytes, a little-endian header length of 2 or 4 bytes, then a Python dict literal with
 /// 'descr', 'fortran_order' and 'shape', padded so the data starts on a 64-byte boundary),
-/// as NumPy's format.py documents it. Read: (R, 6) or (R, 8) float arrays of rays; written:
-/// one record per ray.
+/// as NumPy's format.py documents it. Read: (R, 6) or (R, 8) float arrays of rays, and the 2-d
+/// float arrays a scene's sphere arrays name; written: one record per ray.
 #include <lanecast/status.hpp>
 
 #include <cstddef>
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace lanecast::scenefile {
+
+/// What the header of an array of little-endian floats in C order declares.
+struct NpyFloats {
+    std::vector<std::size_t> shape;
+    std::size_t item_size = 0;  ///< 4 ('<f4', float) or 8 ('<f8', double)
+};
+
+/// Parses the dict of a header: descr '<f4' or '<f8', fortran_order False, any shape, keys in
+/// any order. Errors (without origin) as parse_npy_rays_dict's, but for the shape.
+[[nodiscard]] Expected<NpyFloats> parse_npy_floats_dict(std::string_view dict);
+
+/// Reads the header from `in` (leaving it at the first data byte); errors are
+/// "ORIGIN: not a .npy file (no \\x93NUMPY magic)", "ORIGIN: npy header: descr ...".
+[[nodiscard]] Expected<NpyFloats> read_npy_floats_header(std::FILE* in, const std::string& origin);
+
+/// A shape as Python prints it, for messages: "(5, 7)", "(3,)".
+[[nodiscard]] std::string npy_shape_text(const std::vector<std::size_t>& shape);
 
 /// What a rays .npy header declares.
 struct NpyRays {
