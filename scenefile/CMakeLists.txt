@@ -27,6 +27,8 @@ add_library(lanecast_scenefile STATIC
   src/json_fields.cpp
   src/scene_sax.cpp
   src/scene_file.cpp
+  src/sphere_array.cpp
+  src/npy_rows.cpp
   src/builtin_scenes.cpp
   src/random_scene.cpp
   src/rays_csv.cpp

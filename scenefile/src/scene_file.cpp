@@ -3,8 +3,10 @@
 
 #include "json_fields.hpp"
 #include "scene_sax.hpp"
+#include "sphere_array.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <new>
 #include <optional>
@@ -65,17 +67,37 @@ Camera read_camera(const ObjectReader& r) {
     return c;
 }
 
-void add_object(const ObjectReader& r, SceneBuilder& builder) {
+/// Where the objects go: the builder, the directory relative paths start from, the limit.
+struct ObjectSink {
+    SceneBuilder& builder;
+    std::filesystem::path dir;
+    std::uint64_t max_objects;
+    std::size_t added = 0;
+};
+
+void add_object(const ObjectReader& r, ObjectSink& sink) {
     const std::string type = r.text("type");
+    // Elements are limited while parsing; a sphere array can take the room of many.
+    if (sink.added == sink.max_objects && type != "sphere_array") throw FieldError{detail::object_limit_error(sink.max_objects)};
     if (type == "sphere") {
         r.only_keys({"type", "center", "radius", "color"});
-        builder.add(SphereDesc{r.vec3("center"), r.number("radius"), r.color("color")});
+        sink.builder.add(SphereDesc{r.vec3("center"), r.number("radius"), r.color("color")});
+        ++sink.added;
     } else if (type == "plane") {
         r.only_keys({"type", "point", "normal", "color"});
-        builder.add(PlaneDesc{r.vec3("point"), r.vec3("normal"), r.color("color")});
+        sink.builder.add(PlaneDesc{r.vec3("point"), r.vec3("normal"), r.color("color")});
+        ++sink.added;
+    } else if (type == "sphere_array") {
+        sink.added += detail::add_sphere_array(r, sink.dir, sink.added, sink.max_objects, sink.builder);
     } else {
-        r.fail("type", "expected \"sphere\" or \"plane\", got " + detail::json_quoted(type));
+        r.fail("type", "expected \"sphere\", \"plane\" or \"sphere_array\", got " + detail::json_quoted(type));
     }
+}
+
+/// Where a sphere array's relative paths start: the scene file's directory; the current
+/// directory for standard input and for text whose origin has no directory.
+std::filesystem::path scene_directory(const std::string& origin) {
+    return origin == "<stdin>" ? std::filesystem::path() : std::filesystem::path(origin).parent_path();
 }
 
 /// The top-level keys of `root`; the objects went to `d.builder` while parsing.
@@ -99,11 +121,12 @@ void describe(const Json& root, SceneDescription& d) {
 SceneDescription read_scene(std::string_view text, const std::string& origin, const SceneLimits& limits) {
     SceneDescription d;
     d.origin = origin;
+    ObjectSink sink{d.builder, scene_directory(origin), limits.max_objects};
     std::optional<FieldError> object_error;
     const auto add = [&](const Json& element, std::size_t i) {
         if (object_error) return;
         try {
-            add_object(ObjectReader(element, "objects[" + std::to_string(i) + "]"), d.builder);
+            add_object(ObjectReader(element, "objects[" + std::to_string(i) + "]"), sink);
         } catch (FieldError& e) {
             object_error = std::move(e);
         }
@@ -111,7 +134,7 @@ SceneDescription read_scene(std::string_view text, const std::string& origin, co
     const auto doc = detail::parse_streamed(text, limits.max_objects, add);
     describe(doc.root, d);
     if (object_error) throw std::move(*object_error);
-    d.object_count = doc.streamed;
+    d.object_count = sink.added;
     return d;
 }
 

@@ -82,7 +82,7 @@ private:
     /// Refuses element max_objects of "objects" before building it.
     bool within_limit() {
         if (stack_.empty() || stack_.back() != objects_ || streamed_ < max_objects_) return true;
-        return fail("objects: more than the limit of " + std::to_string(max_objects_) + " objects");
+        return fail(object_limit_error(max_objects_));
     }
 
     /// If the value just completed is an element of "objects", hands it to the sink and drops it.
@@ -125,6 +125,10 @@ private:
 };
 
 }  // namespace
+
+std::string object_limit_error(std::uint64_t max_objects) {
+    return "objects: more than the limit of " + std::to_string(max_objects) + " objects";
+}
 
 StreamedDocument parse_streamed(std::string_view text, std::uint64_t max_objects, const ElementSink& sink) {
     StreamedDocument doc;

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <string_view>
 
 namespace lanecast::scenefile::detail {
@@ -22,6 +23,9 @@ struct StreamedDocument {
     Json root;
     std::size_t streamed = 0;  ///< how many elements of "objects" the sink received
 };
+
+/// "objects: more than the limit of N objects": the error for a scene beyond `max_objects`.
+[[nodiscard]] std::string object_limit_error(std::uint64_t max_objects);
 
 /// Parses `text` as one JSON value (nothing but whitespace after it). Throws FieldError with
 /// the first error: nlohmann's own ("line 3, column 6: syntax error ...", "number overflow

@@ -5,6 +5,7 @@ lanecast_add_test(scenefile_test
   scene_file_test.cpp
   scene_limits_test.cpp
   scene_load_time_test.cpp
+  sphere_array_test.cpp
   builtin_scenes_test.cpp
   rays_csv_test.cpp
   atomic_file_test.cpp
@@ -24,6 +25,7 @@ if(TARGET lanecast)
     cli_cast_test.cpp
     cli_errors_test.cpp
     cli_scene_limits_test.cpp
+    cli_sphere_array_test.cpp
     cli_pipe_test.cpp
     cli_npy_test.cpp
     cli_memory_test.cpp

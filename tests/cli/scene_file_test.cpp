@@ -119,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(Messages, SceneFileError, ::testing::Values(
     BadScene{R"({"objects": [], "epsilon": -1})", "f.json: epsilon: must be >= 0"},
     BadScene{R"({"objects": [{"center": [0, 0, 0]}]})", "f.json: objects[0]: missing key \"type\""},
     BadScene{R"({"objects": [{"type": 3}]})", "f.json: objects[0]: type: expected a string"},
-    BadScene{R"({"objects": [{"type": "cube"}]})", "f.json: objects[0]: type: expected \"sphere\" or \"plane\", got \"cube\""},
+    BadScene{R"({"objects": [{"type": "cube"}]})", "f.json: objects[0]: type: expected \"sphere\", \"plane\" or \"sphere_array\", got \"cube\""},
     BadScene{R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}]})", "f.json: objects[0]: missing key \"color\""},
     BadScene{R"({"objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "color": [1, 1, 1]},
                              {"type": "sphere", "center": [0, 0, 0], "radius": "big", "color": [1, 1, 1]}]})",
@@ -159,7 +159,7 @@ INSTANTIATE_TEST_SUITE_P(Messages, SceneFileError, ::testing::Values(
     // A key holding an escaped newline is written escaped, on one line (found by fuzz_scene_json).
     BadScene{"{\"N8l\\necat9s\": []}\n\n", "f.json: unknown key \"N8l\\necat9s\""},
     BadScene{"{\"objects\": [], \"a\\nb\": 1, \"a\\nb\": 2}", "f.json: duplicate key \"a\\nb\""},
-    BadScene{"{\"objects\": [{\"type\": \"cone\\n\"}]}", "f.json: objects[0]: type: expected \"sphere\" or \"plane\", got \"cone\\n\""}),
+    BadScene{"{\"objects\": [{\"type\": \"cone\\n\"}]}", "f.json: objects[0]: type: expected \"sphere\", \"plane\" or \"sphere_array\", got \"cone\\n\""}),
     scene_case_name);
 
 std::vector<double> xyz(const lanecast::Vec3& v) { return {v.x, v.y, v.z}; }

@@ -89,6 +89,18 @@ def test_load_scene_refuses_nul_bytes(tmp_path):
         lanecast.load_scene(str(nul))
 
 
+def test_load_scene_reads_sphere_arrays(tmp_path):
+    spheres = np.array([[0, 0, -5, 1], [3, 0, -5, 0.5]])
+    np.save(tmp_path / "p.npy", spheres)
+    np.save(tmp_path / "c.npy", np.array([[1, 0, 0], [0, 0, 1]], dtype=np.float32))
+    path = tmp_path / "s.json"
+    path.write_text('{"objects": [{"type": "sphere_array", "npy": "p.npy", "colors_npy": "c.npy"}]}')
+    scene = lanecast.load_scene(str(path), precisions="double")
+    assert len(scene) == 2
+    ids, t = scene.intersect(np.array([[3.0, 0, 0]]), np.array([[0, 0, -1.0]]), precision="double")
+    assert ids.tolist() == [1] and t.tolist() == [4.5]
+
+
 def test_load_scene_reads_files_and_built_in_names():
     from_file = lanecast.load_scene(str(SCENES / "chapter3-opener.json"))
     assert from_file.name == "chapter3-opener" and len(from_file) == 35

@@ -19,7 +19,7 @@ struct SceneDescription {
     std::string origin;            ///< what error messages name: the path, "<stdin>", or "built-in scene NAME"
     ViewPlane view;                ///< "view_plane" (defaults 200×200, s = 1, gamma 1, zw 100)
     Camera camera;                 ///< "camera" (default orthographic)
-    SceneBuilder builder;          ///< objects in file order (id = index), epsilon, background
+    SceneBuilder builder;          ///< objects in file order (ids 0, 1, ...; one per sphere of an array), epsilon, background
     std::size_t object_count = 0;  ///< number of objects added to `builder`
 };
 
@@ -41,7 +41,10 @@ struct SceneLimits {
 ///            refused as check_camera refuses it ("s.json: camera: eye equals look_at");
 ///   objects: array of {"type":"sphere", center:[x,y,z], radius, color:[r,g,b]} or
 ///            {"type":"plane", point:[x,y,z], normal:[x,y,z], color:[r,g,b]} — all four
-///            keys of an object are required.
+///            keys of an object are required — or {"type":"sphere_array", npy: "p.npy"[,
+///            colors_npy: "c.npy"]}: N spheres from an (N, 4) float .npy array (cx, cy, cz, r)
+///            and an (N, 3) one (r, g, b; default white), paths relative to the directory of
+///            `origin` (none for "<stdin>": the working directory).
 /// Unknown keys, duplicate keys, wrong types and wrong array lengths are errors, and so is a
 /// NUL byte anywhere ("s.json: NUL byte at offset 57", 0-based) or a text beyond `limits`. The
 /// error is one line starting with "ORIGIN: ", e.g. "s.json: line 3, column 6: syntax error ...",
