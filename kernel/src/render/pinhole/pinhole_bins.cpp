@@ -122,26 +122,34 @@ void depth_order(PinholeWork<T>& w, std::size_t n, int team) {
     }
 }
 
-}  // namespace
-
+/// xs[c] = x of column c and ys[r] = y of row r (the basis's rounding) over whole tiles:
+/// nx·kPinTileCols columns and ny·kPinTileRows rows, past the image in the last tile column and row.
 template <class T>
-void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeCamera& cam, const ViewPlane& vp,
-                          const PinholeBasis<T>& b, int nx, int ny, bool binning, int threads) {
+void view_plane_coords(PinholeWork<T>& w, const PinholeBasis<T>& b, int nx, int ny) {
     const int cols = nx * kPinTileCols, rows = ny * kPinTileRows;
     w.xs.resize(std::size_t(cols)), w.ys.resize(std::size_t(rows));
     for (int c = 0; c < cols; ++c) w.xs[std::size_t(c)] = b.x_of(c);
     for (int r = 0; r < rows; ++r) w.ys[std::size_t(r)] = b.y_of(r);
-    const std::size_t n = a.view.spheres.n;  // may include padding that never hits (r² = −inf)
-    const int team = n >= kParallelBinFrom ? std::max(threads, 1) : 1;
-    if (!binning) {
-        w.fx.resize(n), w.fy.resize(n), w.fz.resize(n), w.c.resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const T fx = b.ex - a.cx[i], fy = b.ey - a.cy[i], fz = b.ez - a.cz[i];
-            w.fx[i] = fx, w.fy[i] = fy, w.fz[i] = fz;
-            w.c[i] = (fx * fx + fy * fy + fz * fz) - a.r2[i];
-        }
-        return;
+}
+
+/// Unbinned: per sphere i < n, in id order, f = e − c (fx, fy, fz) and c = |f|² − r², rounded
+/// in T. Assumes `a` holds at least n spheres.
+template <class T>
+void eye_terms(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeBasis<T>& b, std::size_t n) {
+    w.fx.resize(n), w.fy.resize(n), w.fz.resize(n), w.c.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const T fx = b.ex - a.cx[i], fy = b.ey - a.cy[i], fz = b.ez - a.cz[i];
+        w.fx[i] = fx, w.fy[i] = fy, w.fz[i] = fz;
+        w.c[i] = (fx * fx + fy * fy + fz * fz) - a.r2[i];
     }
+}
+
+/// Binned: by_id[i] = sphere i's eye terms (as eye_terms), r², id and reachable tiles, and
+/// key[i] = root_floor of its roots, for i < n. The padding sphere (r² = −inf, never hit)
+/// reaches no tile and keys 0. Runs on `team` threads; the result does not depend on it.
+template <class T>
+void sphere_entries(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeCamera& cam, const ViewPlane& vp,
+                    const PinholeBasis<T>& b, std::size_t n, int team) {
     const Frame3 fr = pinhole_frame(cam);
     const double u = std::numeric_limits<T>::epsilon();
     w.by_id.resize(n), w.key.resize(n);
@@ -158,21 +166,21 @@ void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const Pinhol
                                      real ? sphere_rect(dx, dy, dz, len, r, u, fr, cam, vp) : none};
         w.key[i] = real ? root_floor(len, r, u) : 0.0f;
     }
-    depth_order(w, n, team);
-    // The tile rows' lists, by counting sorts that keep the depth order (bins.hpp's scheme):
-    // each chunk of the order gathers its entries (one scattered read per sphere) and counts
-    // them per tile and per tile row, then sends them to their rows' lists (a few sequential
-    // streams). A list holds chunk 0's entries, then chunk 1's, ...: the depth order itself.
+}
+
+/// First counting pass of the row lists: entry[j] = by_id[order[j]] with its bucket's bound as
+/// `lower`, and per chunk of `entry`, its entries per tile (tile_count) and per tile row
+/// (row_cursor). Assumes depth_order has run; tiles are ny rows of nx.
+template <class T>
+void count_entries(PinholeWork<T>& w, int nx, int ny, int chunks) {
     const std::size_t tiles = std::size_t(nx) * std::size_t(ny), rows_n = std::size_t(ny), listed = w.order.size();
-    const int chunks = listed >= kParallelBinFrom ? team : 1;
-    auto chunk = [&](int c) { return chunk_of(listed, chunks, c); };
     w.entry.resize(listed);
     w.tile_count.assign(std::size_t(chunks) * tiles, 0), w.row_cursor.assign(std::size_t(chunks) * rows_n, 0);
 #pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
     for (int c = 0; c < chunks; ++c) {
         std::uint32_t* const tally = w.tile_count.data() + std::size_t(c) * tiles;
         std::uint32_t* const row_tally = w.row_cursor.data() + std::size_t(c) * rows_n;
-        for (auto [j, end] = chunk(c); j < end; ++j) {
+        for (auto [j, end] = chunk_of(listed, chunks, c); j < end; ++j) {
             const std::uint32_t i = w.order[j];
             PinholeEntry<T>& e = w.entry[j];
             e = w.by_id[i], e.lower = T(w.key[i]);
@@ -182,6 +190,14 @@ void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const Pinhol
             }
         }
     }
+}
+
+/// Second pass: tile_start and row_start from the counts, then each chunk of `entry` sends its
+/// entries to the lists of the rows they reach (row_entry). Returns the most entries of any
+/// tile row. Assumes count_entries has run with the same `chunks`.
+template <class T>
+std::size_t send_to_rows(PinholeWork<T>& w, int nx, int ny, int chunks) {
+    const std::size_t tiles = std::size_t(nx) * std::size_t(ny), rows_n = std::size_t(ny);
     w.tile_start.resize(tiles + 1), w.row_start.resize(rows_n + 1);
     const std::size_t row_max = tile_starts(w.tile_count, chunks, std::size_t(nx), w.tile_start);
     const std::uint32_t in_rows = row_cursors(w.row_cursor, chunks, rows_n, w.row_start);
@@ -189,16 +205,48 @@ void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const Pinhol
 #pragma omp parallel for schedule(static, 1) num_threads(chunks) if (chunks > 1)
     for (int c = 0; c < chunks; ++c) {
         std::uint32_t* const next = w.row_cursor.data() + std::size_t(c) * rows_n;
-        for (auto [j, end] = chunk(c); j < end; ++j)
+        for (auto [j, end] = chunk_of(w.entry.size(), chunks, c); j < end; ++j)
             for (int ty = w.entry[j].rect.ty0; ty <= w.entry[j].rect.ty1; ++ty) w.row_entry[next[ty]++] = w.entry[j];
     }
-    // The render threads' row buffers, allocated here: nothing allocates inside the render loop.
+    return row_max;
+}
+
+/// The tile rows' lists, by counting sorts that keep the depth order (bins.hpp's scheme): each
+/// chunk of the order gathers its entries (one scattered read per sphere) and counts them per
+/// tile and per tile row, then sends them to their rows' lists (a few sequential streams). A
+/// list holds chunk 0's entries, then chunk 1's, ...: the depth order itself, whatever the
+/// team. Returns the most entries of any tile row. Assumes depth_order has run.
+template <class T>
+std::size_t row_lists(PinholeWork<T>& w, int nx, int ny, int team) {
+    const int chunks = w.order.size() >= kParallelBinFrom ? team : 1;
+    count_entries(w, nx, ny, chunks);
+    return send_to_rows(w, nx, ny, chunks);
+}
+
+/// One row buffer per render thread (max(threads, 1)), each sized for nx tiles and `row_max`
+/// entries, allocated here: nothing allocates inside the render loop.
+template <class T>
+void size_row_buffers(PinholeWork<T>& w, int nx, std::size_t row_max, int threads) {
     w.rows.resize(std::size_t(std::max(threads, 1)));
     for (PinholeTiled<T>& t : w.rows) {
         t.start.resize(std::size_t(nx) + 1);
         for (auto* v : {&t.fx, &t.fy, &t.fz, &t.c, &t.r2, &t.lower, &t.id}) v->resize(row_max);
         t.row0.resize(row_max), t.row1.resize(row_max);
     }
+}
+
+}  // namespace
+
+template <class T>
+void prepare_pinhole_view(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeCamera& cam, const ViewPlane& vp,
+                          const PinholeBasis<T>& b, int nx, int ny, bool binning, int threads) {
+    view_plane_coords(w, b, nx, ny);
+    const std::size_t n = a.view.spheres.n;  // may include padding that never hits (r² = −inf)
+    if (!binning) return eye_terms(w, a, b, n);
+    const int team = n >= kParallelBinFrom ? std::max(threads, 1) : 1;
+    sphere_entries(w, a, cam, vp, b, n, team);
+    depth_order(w, n, team);
+    size_row_buffers(w, nx, row_lists(w, nx, ny, team), threads);
 }
 
 template <class T>
