@@ -28,7 +28,8 @@ lanecast_add_test(kernel_semantics_test
   semantics_rescale_test.cpp
   semantics_scene_test.cpp
   semantics_interval_test.cpp
-  semantics_query_interval_test.cpp)
+  semantics_query_interval_test.cpp
+  semantics_query_status_test.cpp)
 target_link_libraries(kernel_semantics_test PRIVATE lanecast_kernel_test_support)
 
 lanecast_add_test(kernel_validation_test
