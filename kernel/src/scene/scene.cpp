@@ -2,7 +2,9 @@
 #include "scene/scene_impl.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace lanecast {
 
@@ -91,9 +93,12 @@ void clear(HitPacket<T>& h) noexcept {
     for (int l = 0; l < kPacketSize; ++l) h.t[l] = std::numeric_limits<T>::infinity(), h.id[l] = -1;
 }
 
-// The stream forms as in-place RayStream/HitStream views of the host's spans.
+// The span forms as in-place RayStream/HitStream views of the host's spans. An empty span gives
+// an empty view of null pointers (its data() may be null, so no member of it is addressed),
+// which the stream forms answer before reading a pointer.
 template <class T>
-RayStream<T> as_stream(std::span<const Ray<T>> rays, const Interval<T>* iv) noexcept {
+RayStream<T> as_stream(std::span<const Ray<T>> rays, std::type_identity_t<const Interval<T>*> iv) noexcept {
+    if (rays.empty()) return {};
     RayStream<T> rs{&rays.data()->ox, &rays.data()->dx, rays.size(), sizeof(Ray<T>) / sizeof(T)};
     if (iv != nullptr) rs.tmin = &iv->tmin, rs.tmax = &iv->tmax, rs.interval_stride = sizeof(Interval<T>) / sizeof(T);
     return rs;
@@ -101,7 +106,63 @@ RayStream<T> as_stream(std::span<const Ray<T>> rays, const Interval<T>* iv) noex
 
 template <class T>
 HitStream<T> as_hits(std::span<Hit<T>> hits) noexcept {
+    if (hits.empty()) return {};
     return {&hits.data()->t, &hits.data()->id, sizeof(Hit<T>) / sizeof(T), sizeof(Hit<T>) / sizeof(std::int32_t)};
+}
+
+// Whether a stream form's output may be written: a HitStream's pointers may each be null (that
+// output is not wanted), an occlusion stream's bytes must exist.
+template <class T>
+bool writable(const HitStream<T>&) noexcept { return true; }
+bool writable(const std::uint8_t* out) noexcept { return out != nullptr; }
+
+using detail::KernelsFor;
+
+/// One of KernelsFor<T>'s tables (packet, coherent, stream, ...): a kernel per variant.
+template <class T, class Fn>
+using KernelTable = Fn (KernelsFor<T>::*)[detail::kVariantCount];
+
+/// The scene's kernel from `table`: its precision's set, its variant's entry.
+template <class T, class Fn>
+Fn kernel(const Scene::Impl& m, KernelTable<T, Fn> table) noexcept {
+    return (m.kernels_for<T>().*table)[m.variant];
+}
+
+/// The packet forms of intersect (`table` = packet or coherent, as `rays` is): without precision
+/// T, `hits` are cleared and the answer is unsupported_precision; else the kernel fills `hits`,
+/// then `geometry` if given.
+template <class T, class Packet, class Fn>
+Status nearest(const Scene::Impl& m, KernelTable<T, Fn> table, const Packet& rays,
+               std::type_identity_t<const IntervalPacket<T>*> intervals, HitPacket<T>& hits, LaneMask active,
+               HitGeometry<T>* geometry) noexcept {
+    if (!m.supports<T>()) return clear(hits), Status::unsupported_precision;
+    kernel(m, table)(m.soa<T>().view, rays, intervals, hits, active);
+    if (geometry != nullptr) fill_geometry(m, rays, hits, *geometry);
+    return Status::ok;
+}
+
+/// The packet forms of occluded: `occluded` is 0 unless the kernel runs; without precision T the
+/// answer is unsupported_precision.
+template <class T>
+Status any_hit(const Scene::Impl& m, const RayPacket<T>& rays, std::type_identity_t<const IntervalPacket<T>*> intervals,
+               LaneMask& occluded, LaneMask active) noexcept {
+    occluded = 0;
+    if (!m.supports<T>()) return Status::unsupported_precision;
+    occluded = kernel(m, &KernelsFor<T>::occluded)(m.soa<T>().view, rays, intervals, active);
+    return Status::ok;
+}
+
+/// The stream forms (`table` = stream or occluded_stream, `out` its output), checked in this
+/// order: without precision T, unsupported_precision; an empty stream, ok (no pointer is read);
+/// a null origin or direction, or an output that cannot be written, invalid_argument; else the
+/// kernel runs.
+template <class T, class Fn, class Out>
+Status run_stream(const Scene::Impl& m, KernelTable<T, Fn> table, const RayStream<T>& rays, const Out& out) noexcept {
+    if (!m.supports<T>()) return Status::unsupported_precision;
+    if (rays.count == 0) return Status::ok;
+    if (rays.origin == nullptr || rays.direction == nullptr || !writable(out)) return Status::invalid_argument;
+    kernel(m, table)(m.soa<T>().view, rays, out);
+    return Status::ok;
 }
 
 }  // namespace
@@ -109,100 +170,67 @@ HitStream<T> as_hits(std::span<Hit<T>> hits) noexcept {
 template <class T>
 Status Scene::intersect(const RayPacket<T>& rays, HitPacket<T>& hits, LaneMask active,
                         HitGeometry<T>* geometry) const noexcept {
-    const Impl& m = *impl_;
-    if (!m.supports<T>()) return clear(hits), Status::unsupported_precision;
-    m.kernels_for<T>().packet[m.variant](m.soa<T>().view, rays, nullptr, hits, active);
-    if (geometry != nullptr) fill_geometry(m, rays, hits, *geometry);
-    return Status::ok;
+    return nearest(*impl_, &KernelsFor<T>::packet, rays, nullptr, hits, active, geometry);
 }
 
 template <class T>
 Status Scene::intersect(const RayPacket<T>& rays, const IntervalPacket<T>& intervals, HitPacket<T>& hits,
                         LaneMask active, HitGeometry<T>* geometry) const noexcept {
-    const Impl& m = *impl_;
-    if (!m.supports<T>()) return clear(hits), Status::unsupported_precision;
-    m.kernels_for<T>().packet[m.variant](m.soa<T>().view, rays, &intervals, hits, active);
-    if (geometry != nullptr) fill_geometry(m, rays, hits, *geometry);
-    return Status::ok;
+    return nearest(*impl_, &KernelsFor<T>::packet, rays, &intervals, hits, active, geometry);
 }
 
 template <class T>
 Status Scene::intersect(const CoherentPacket<T>& rays, HitPacket<T>& hits, LaneMask active,
                         HitGeometry<T>* geometry) const noexcept {
-    const Impl& m = *impl_;
-    if (!m.supports<T>()) return clear(hits), Status::unsupported_precision;
-    m.kernels_for<T>().coherent[m.variant](m.soa<T>().view, rays, nullptr, hits, active);
-    if (geometry != nullptr) fill_geometry(m, rays, hits, *geometry);
-    return Status::ok;
+    return nearest(*impl_, &KernelsFor<T>::coherent, rays, nullptr, hits, active, geometry);
 }
 
+// The span forms check their sizes first, then answer as the stream forms on the in-place views.
 template <class T>
 Status Scene::intersect(std::span<const Ray<T>> rays, std::span<Hit<T>> hits) const noexcept {
     if (rays.size() != hits.size()) return Status::size_mismatch;
-    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
-    return intersect(as_stream(rays, static_cast<const Interval<T>*>(nullptr)), as_hits(hits));
+    return intersect(as_stream(rays, nullptr), as_hits(hits));
 }
 
 template <class T>
 Status Scene::intersect(std::span<const Ray<T>> rays, std::span<const Interval<T>> intervals,
                         std::span<Hit<T>> hits) const noexcept {
     if (rays.size() != hits.size() || rays.size() != intervals.size()) return Status::size_mismatch;
-    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
     return intersect(as_stream(rays, intervals.data()), as_hits(hits));
 }
 
 template <class T>
 Status Scene::intersect(const RayStream<T>& rays, const HitStream<T>& hits) const noexcept {
-    const Impl& m = *impl_;
-    if (!m.supports<T>()) return Status::unsupported_precision;
-    if (rays.count == 0) return Status::ok;
-    if (rays.origin == nullptr || rays.direction == nullptr) return Status::invalid_argument;
-    m.kernels_for<T>().stream[m.variant](m.soa<T>().view, rays, hits);
-    return Status::ok;
+    return run_stream(*impl_, &KernelsFor<T>::stream, rays, hits);
 }
 
 template <class T>
 Status Scene::occluded(const RayPacket<T>& rays, LaneMask& occluded, LaneMask active) const noexcept {
-    const Impl& m = *impl_;
-    occluded = 0;
-    if (!m.supports<T>()) return Status::unsupported_precision;
-    occluded = m.kernels_for<T>().occluded[m.variant](m.soa<T>().view, rays, nullptr, active);
-    return Status::ok;
+    return any_hit(*impl_, rays, nullptr, occluded, active);
 }
 
 template <class T>
 Status Scene::occluded(const RayPacket<T>& rays, const IntervalPacket<T>& intervals, LaneMask& occluded,
                        LaneMask active) const noexcept {
-    const Impl& m = *impl_;
-    occluded = 0;
-    if (!m.supports<T>()) return Status::unsupported_precision;
-    occluded = m.kernels_for<T>().occluded[m.variant](m.soa<T>().view, rays, &intervals, active);
-    return Status::ok;
+    return any_hit(*impl_, rays, &intervals, occluded, active);
 }
 
 template <class T>
 Status Scene::occluded(std::span<const Ray<T>> rays, std::span<std::uint8_t> occluded) const noexcept {
     if (rays.size() != occluded.size()) return Status::size_mismatch;
-    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
-    return this->occluded(as_stream(rays, static_cast<const Interval<T>*>(nullptr)), occluded.data());
+    return this->occluded(as_stream(rays, nullptr), occluded.data());
 }
 
 template <class T>
 Status Scene::occluded(std::span<const Ray<T>> rays, std::span<const Interval<T>> intervals,
                        std::span<std::uint8_t> occluded) const noexcept {
     if (rays.size() != occluded.size() || rays.size() != intervals.size()) return Status::size_mismatch;
-    if (rays.empty()) return impl_->supports<T>() ? Status::ok : Status::unsupported_precision;
     return this->occluded(as_stream(rays, intervals.data()), occluded.data());
 }
 
 template <class T>
 Status Scene::occluded(const RayStream<T>& rays, std::uint8_t* out) const noexcept {
-    const Impl& m = *impl_;
-    if (!m.supports<T>()) return Status::unsupported_precision;
-    if (rays.count == 0) return Status::ok;
-    if (rays.origin == nullptr || rays.direction == nullptr || out == nullptr) return Status::invalid_argument;
-    m.kernels_for<T>().occluded_stream[m.variant](m.soa<T>().view, rays, out);
-    return Status::ok;
+    return run_stream(*impl_, &KernelsFor<T>::occluded_stream, rays, out);
 }
 
 #define LANECAST_SCENE_QUERIES(T)                                                                                  \
