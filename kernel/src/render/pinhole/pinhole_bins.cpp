@@ -146,7 +146,7 @@ void eye_terms(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeBasis<T>& 
 
 /// Binned: by_id[i] = sphere i's eye terms (as eye_terms), r², id and reachable tiles, and
 /// key[i] = root_floor of its roots, for i < n. The padding sphere (r² = −inf, never hit)
-/// reaches no tile and keys 0. Runs on `team` threads; the result does not depend on it.
+/// reaches no tile, its key 0. Runs on `team` threads; the result does not depend on it.
 template <class T>
 void sphere_entries(PinholeWork<T>& w, const SoaArrays<T>& a, const PinholeCamera& cam, const ViewPlane& vp,
                     const PinholeBasis<T>& b, std::size_t n, int team) {
