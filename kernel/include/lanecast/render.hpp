@@ -1,6 +1,7 @@
 #pragma once
 /// \file render.hpp
-/// The chapter's orthographic view plane, tracers, and display pipeline (docs/design.md §10).
+/// Views and their renders: the chapter's view plane, the orthographic and pinhole cameras, the
+/// tracers and the display pipeline (docs/design.md §10, §13).
 #include <lanecast/scene.hpp>
 
 #include <cstdint>
