@@ -80,8 +80,8 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
     constexpr int N = K.paired ? W / 2 : W;      // rays in the vector
     constexpr int lane = K.paired ? 2 : 1;       // lane of ray l: lane·l
     alignas(64) T ox[W], oy[W], oz[W], dx[W], dy[W], dz[W], lo[W], hi[W];
-    r.ox.store_aligned(ox), r.oy.store_aligned(oy), r.oz.store_aligned(oz);
-    r.dx.store_aligned(dx), r.dy.store_aligned(dy), r.dz.store_aligned(dz);
+    r.o.x.store_aligned(ox), r.o.y.store_aligned(oy), r.o.z.store_aligned(oz);
+    r.d.x.store_aligned(dx), r.d.y.store_aligned(dy), r.d.z.store_aligned(dz);
     r.eps.store_aligned(lo), r.tmax.store_aligned(hi);
     const unsigned valid = S::bits(r.valid);
     BoxRay br[N];
@@ -117,8 +117,8 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         if (e.count > 0) {
             for (std::uint32_t i = e.first; i < e.first + e.count; i += std::uint32_t(G::step)) {
                 typename S::M ok;
-                const auto t = sphere_solve<T, Arch, F, K>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i),
-                                                               G::at(sp.r2, i), ok);
+                const Batch3<T, Arch> centre{G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i)};
+                const auto t = sphere_solve<T, Arch, F, K>(r, centre, G::at(sp.r2, i), ok);
                 if (xsimd::none(ok)) continue;
                 if (g.template add<true>(ok, t, G::at(sp.id, i), r.valid)) return true;
             }

@@ -148,8 +148,9 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
         if (e.count > 0) {
             for (std::uint32_t i = e.first; i < e.first + e.count; i += W) {
                 typename S::M ok;
-                const B t = sphere_solve<T, Arch, F, K>(r, B::load_unaligned(sp.cx + i), B::load_unaligned(sp.cy + i),
-                                                            B::load_unaligned(sp.cz + i), B::load_unaligned(sp.r2 + i), ok);
+                const Batch3<T, Arch> centre{B::load_unaligned(sp.cx + i), B::load_unaligned(sp.cy + i),
+                                             B::load_unaligned(sp.cz + i)};
+                const B t = sphere_solve<T, Arch, F, K>(r, centre, B::load_unaligned(sp.r2 + i), ok);
                 if (xsimd::none(ok)) continue;
                 if constexpr (K.any_hit) {
                     if (xsimd::any(ok & (t < B(best_t)))) return true;
@@ -159,7 +160,7 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
                     alignas(64) T ts[W];
                     alignas(64) std::int32_t ids[W];
                     xsimd::select(ok, t, S::inf()).store_aligned(ts);
-                    store_ids<T, Arch>(B::load_unaligned(sp.id + i), ids);
+                    store_ids(B::load_unaligned(sp.id + i), ids);
                     for (const int l : set_bits(S::bits(ok))) {  // candidate lanes only
                         if (ts[l] < best_t || (ts[l] == best_t && ids[l] < best_id)) best_t = ts[l], best_id = ids[l];
                     }
@@ -184,7 +185,7 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
 
 /// Lane 0 of a vector (the single-ray queries broadcast one ray to every lane).
 template <class T, class Arch>
-inline T lane0(typename Simd<T, Arch>::B v) noexcept {
+inline T lane0(Batch<T, Arch> v) noexcept {
     alignas(64) T a[Simd<T, Arch>::W];
     v.store_aligned(a);
     return a[0];
@@ -198,15 +199,15 @@ bool bvh_query(const SceneView<T>& s, const T o[3], const T d[3], T tmin, T tmax
     using S = Simd<T, Arch>;
     using B = typename S::B;
     t_out = std::numeric_limits<T>::infinity(), id_out = -1;
-    const RayLanes<T, Arch> r = make_lanes<T, Arch>(B(o[0]), B(o[1]), B(o[2]), B(d[0]), B(d[1]), B(d[2]),
-                                                    S::lanes(~0u, 0), B(tmin), B(tmax));
+    const RayLanes<T, Arch> r =
+        make_lanes({B(o[0]), B(o[1]), B(o[2])}, {B(d[0]), B(d[1]), B(d[2])}, S::lanes(~0u, 0), B(tmin), B(tmax));
     if (xsimd::none(r.valid)) return false;
     const Bvh& bvh = *s.bvh;
-    const T lo = lane0<T, Arch>(r.eps), hi = lane0<T, Arch>(r.tmax);
+    const T lo = lane0(r.eps), hi = lane0(r.tmax);
     T best = hi;
     std::int32_t id = -1;
     if ((F & kSpheres) != 0 && !bvh.nodes.empty()) {
-        const T dr[3] = {lane0<T, Arch>(r.dx), lane0<T, Arch>(r.dy), lane0<T, Arch>(r.dz)};
+        const T dr[3] = {lane0(r.d.x), lane0(r.d.y), lane0(r.d.z)};
         const BoxRay br = query_box_ray<T, F>(bvh, o, dr);
         if (bvh_ray<T, Arch, F, K>(s.spheres, bvh, r, br, lo, best, id)) return true;
     }
@@ -216,11 +217,11 @@ bool bvh_query(const SceneView<T>& s, const T o[3], const T d[3], T tmin, T tmax
         planes_nearest<T, Arch, Walk{.any_hit = K.any_hit}>(s.planes, r, g);
         if constexpr (K.any_hit) return xsimd::any(g.hit);
         alignas(64) std::int32_t ids[S::W];
-        store_ids<T, Arch>(g.id, ids);
-        best = lane0<T, Arch>(g.t), id = ids[0];
+        store_ids(g.id, ids);
+        best = lane0(g.t), id = ids[0];
     }
     if constexpr (!K.any_hit) {
-        if (best < hi) t_out = r.scaled ? best * lane0<T, Arch>(r.t_scale) : best, id_out = id;
+        if (best < hi) t_out = r.scaled ? best * lane0(r.t_scale) : best, id_out = id;
     }
     return false;
 }

@@ -13,10 +13,17 @@ namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
 
+/// One vector of rays' values and one mask of rays, as parameter types: alias templates are
+/// deduced through (`Simd<T, Arch>::B` is not), so calls need not spell `<T, Arch>`.
+template <class T, class Arch>
+using Batch = xsimd::batch<T, Arch>;
+template <class T, class Arch>
+using Mask = xsimd::batch_bool<T, Arch>;
+
 template <class T, class Arch>
 struct Simd {
-    using B = xsimd::batch<T, Arch>;        ///< one vector of rays' values
-    using M = xsimd::batch_bool<T, Arch>;   ///< one mask of rays
+    using B = Batch<T, Arch>;               ///< one vector of rays' values
+    using M = Mask<T, Arch>;                ///< one mask of rays
     static constexpr int W = int(B::size);  ///< lanes per vector
 
     static B inf() noexcept { return B(std::numeric_limits<T>::infinity()); }
@@ -68,7 +75,7 @@ struct Simd {
 
 /// Decodes W lane ids (object_id.hpp) into `out` (aligned): −1 for "no object".
 template <class T, class Arch>
-inline void store_ids(typename Simd<T, Arch>::B id, std::int32_t* out) noexcept {
+inline void store_ids(Batch<T, Arch> id, std::int32_t* out) noexcept {
     if constexpr (sizeof(T) == sizeof(float)) {
         using I = xsimd::batch<std::int32_t, Arch>;
         const I bits = xsimd::bitwise_cast<I>(id) - I(std::int32_t(kFloatIdOffset));

@@ -8,16 +8,15 @@ namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
 
+/// The plane through point `p` (a above) with normal `n` against the rays of `r`; `ok`: the
+/// lanes that hit.
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B plane_hit(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B px,
-                                           typename Simd<T, Arch>::B py, typename Simd<T, Arch>::B pz,
-                                           typename Simd<T, Arch>::B nx, typename Simd<T, Arch>::B ny,
-                                           typename Simd<T, Arch>::B nz, typename Simd<T, Arch>::B eps,
-                                           typename Simd<T, Arch>::M& ok) noexcept {
+inline Batch<T, Arch> plane_hit(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& p, const Batch3<T, Arch>& n,
+                                Batch<T, Arch> eps, Mask<T, Arch>& ok) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const B num = (px - r.ox) * nx + (py - r.oy) * ny + (pz - r.oz) * nz;
-    const B den = r.dx * nx + r.dy * ny + r.dz * nz;
+    const B num = dot(p - r.o, n);
+    const B den = dot(r.d, n);
     const B t = num / den;
     ok = r.valid & S::accepted(t, eps);
     return t;

@@ -1,7 +1,7 @@
 #pragma once
 // Vectorized ray–sphere solves, one sphere against W rays. Both formulations of docs/design.md §6.
 // `inv_a` = 1/(d·d) is hoisted per packet: it replaces the divides by a (b′/a and q/a).
-#include "common/simd_common.hpp"
+#include "common/batch3.hpp"
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -10,9 +10,9 @@ namespace {
 /// Rays of one vector with their per-packet terms.
 template <class T, class Arch>
 struct RayLanes {
-    using B = typename Simd<T, Arch>::B;
-    using M = typename Simd<T, Arch>::M;
-    B ox, oy, oz, dx, dy, dz;
+    using B = Batch<T, Arch>;
+    using M = Mask<T, Arch>;
+    Batch3<T, Arch> o, d;  ///< origin and direction
     B a, inv_a;  ///< d·d and its reciprocal
     B sqrt_a;    ///< |d|: √(aΔ) is taken as √a·√Δ, which cannot overflow while t is finite
     M valid;     ///< active, finite, d non-zero (and d·d normal after rescaling)
@@ -26,23 +26,20 @@ struct RayLanes {
 /// form Δ = r² − |f + (b′/a) d|² (no cancellation for far, small spheres), and the Press
 /// root q = b′ + sign(b′)√(aΔ) with roots c/q and q/a (no cancellation near huge spheres).
 /// q = 0 only when b′ = 0 and Δ = 0: the origin is the tangent point, both roots are 0 and
-/// the 0/0 = NaN produced is rejected like the root it stands for.
-template <class T, class Arch>
-inline typename Simd<T, Arch>::B sphere_stable(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B cx,
-                                               typename Simd<T, Arch>::B cy, typename Simd<T, Arch>::B cz,
-                                               typename Simd<T, Arch>::B r2,
-                                               typename Simd<T, Arch>::B eps,
-                                               typename Simd<T, Arch>::M& ok) noexcept {
+/// the 0/0 = NaN produced is rejected like the root it stands for. `c_term()` gives
+/// c = |f|² − r²; it is asked for only once some lane has Δ ≥ 0, since most spheres miss.
+template <class T, class Arch, class CTerm>
+inline Batch<T, Arch> stable_roots(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& f, Batch<T, Arch> r2,
+                                   Batch<T, Arch> eps, Mask<T, Arch>& ok, CTerm c_term) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const B fx = r.ox - cx, fy = r.oy - cy, fz = r.oz - cz;
-    const B bp = -(fx * r.dx + fy * r.dy + fz * r.dz);
+    const B bp = -dot(f, r.d);
     const B k = bp * r.inv_a;
-    const B gx = fx + k * r.dx, gy = fy + k * r.dy, gz = fz + k * r.dz;
-    const B delta = r2 - (gx * gx + gy * gy + gz * gz);
+    const Batch3<T, Arch> g = f + k * r.d;
+    const B delta = r2 - dot(g, g);
     ok = r.valid & (delta >= B(T(0)));
     if (xsimd::none(ok)) return B(T(0));
-    const B c = (fx * fx + fy * fy + fz * fz) - r2;
+    const B c = c_term();
     const B sq = r.sqrt_a * xsimd::sqrt(delta);
     const auto ahead = bp > B(T(0));
     const B q = bp + xsimd::select(ahead, sq, -sq);
@@ -51,19 +48,24 @@ inline typename Simd<T, Arch>::B sphere_stable(const RayLanes<T, Arch>& r, typen
     return S::choose_root(xsimd::select(ahead, t_cq, t_qa), xsimd::select(ahead, t_qa, t_cq), eps, ok);
 }
 
-/// Textbook solve, the chapter's Listing 3.6: a = d·d, b = 2 f·d, c = f·f − r²,
-/// disc = b² − 4ac, t = (−b ∓ √disc)/2a (1/2a hoisted as inv_a/2, exact).
+/// The stable solve of one sphere (squared radius r2) for the rays of `r`, given their
+/// offsets f = o − centre; `ok`: the lanes with an accepted root.
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B sphere_textbook(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B cx,
-                                                 typename Simd<T, Arch>::B cy, typename Simd<T, Arch>::B cz,
-                                                 typename Simd<T, Arch>::B r2,
-                                                 typename Simd<T, Arch>::B eps,
-                                                 typename Simd<T, Arch>::M& ok) noexcept {
+inline Batch<T, Arch> sphere_stable(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& f, Batch<T, Arch> r2,
+                                    Batch<T, Arch> eps, Mask<T, Arch>& ok) noexcept {
+    return stable_roots(r, f, r2, eps, ok, [&] { return dot(f, f) - r2; });
+}
+
+/// Textbook solve, the chapter's Listing 3.6: a = d·d, b = 2 f·d, c = f·f − r²,
+/// disc = b² − 4ac, t = (−b ∓ √disc)/2a (1/2a hoisted as inv_a/2, exact). Same parameters
+/// as sphere_stable.
+template <class T, class Arch>
+inline Batch<T, Arch> sphere_textbook(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& f, Batch<T, Arch> r2,
+                                      Batch<T, Arch> eps, Mask<T, Arch>& ok) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const B fx = r.ox - cx, fy = r.oy - cy, fz = r.oz - cz;
-    const B b = B(T(2)) * (fx * r.dx + fy * r.dy + fz * r.dz);
-    const B c = (fx * fx + fy * fy + fz * fz) - r2;
+    const B b = B(T(2)) * dot(f, r.d);
+    const B c = dot(f, f) - r2;
     const B disc = b * b - B(T(4)) * r.a * c;
     ok = r.valid & (disc >= B(T(0)));
     if (xsimd::none(ok)) return B(T(0));

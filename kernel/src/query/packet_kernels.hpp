@@ -23,7 +23,7 @@ inline constexpr int kStep = kPaired<T, Arch> ? kPacketSize : Simd<T, Arch>::W;
 
 /// `kStep` packet values from lane `o` (each value twice when paired).
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B load_lanes(const T* src, int o) noexcept {
+inline Batch<T, Arch> load_lanes(const T* src, int o) noexcept {
     using B = typename Simd<T, Arch>::B;
     if constexpr (kPaired<T, Arch>) {
         alignas(64) T tmp[Simd<T, Arch>::W];
@@ -36,7 +36,7 @@ inline typename Simd<T, Arch>::B load_lanes(const T* src, int o) noexcept {
 
 /// The vector mask of packet lanes `mask` from lane `o` (each bit twice when paired).
 template <class T, class Arch>
-inline typename Simd<T, Arch>::M mask_lanes(LaneMask mask, int o) noexcept {
+inline Mask<T, Arch> mask_lanes(LaneMask mask, int o) noexcept {
     if constexpr (kPaired<T, Arch>) {
         unsigned twice = 0;
         for (int l = 0; l < kPacketSize; ++l)
@@ -50,13 +50,12 @@ inline typename Simd<T, Arch>::M mask_lanes(LaneMask mask, int o) noexcept {
 /// Writes `kStep` lanes of t and id; when paired, lane l takes the nearer of the even and odd
 /// halves (equal t: the lower id), the two halves having seen the even and odd objects.
 template <class T, class Arch>
-inline void store_hits(typename Simd<T, Arch>::B t, typename Simd<T, Arch>::B id, T* t_out,
-                       std::int32_t* id_out, int count) noexcept {
+inline void store_hits(Batch<T, Arch> t, Batch<T, Arch> id, T* t_out, std::int32_t* id_out, int count) noexcept {
     constexpr int W = Simd<T, Arch>::W;
     alignas(64) T ts[W];
     alignas(64) std::int32_t ids[W];
     t.store_aligned(ts);
-    store_ids<T, Arch>(id, ids);
+    store_ids(id, ids);
     if constexpr (kPaired<T, Arch>) {
         for (int l = 0; l < count; ++l) {
             const int e = 2 * l, o = 2 * l + 1;
@@ -70,12 +69,12 @@ inline void store_hits(typename Simd<T, Arch>::B t, typename Simd<T, Arch>::B id
 
 /// Lanes' intervals from lane `o`: the packet's when given, else (epsilon, +inf).
 template <class T, class Arch>
-inline void interval_lanes(const IntervalPacket<T>* iv, int o, T epsilon, typename Simd<T, Arch>::B& tmin,
-                           typename Simd<T, Arch>::B& tmax) noexcept {
+inline void interval_lanes(const IntervalPacket<T>* iv, int o, T epsilon, Batch<T, Arch>& tmin,
+                           Batch<T, Arch>& tmax) noexcept {
     if (iv != nullptr) {
         tmin = load_lanes<T, Arch>(iv->tmin, o), tmax = load_lanes<T, Arch>(iv->tmax, o);
     } else {
-        tmin = typename Simd<T, Arch>::B(epsilon), tmax = Simd<T, Arch>::inf();
+        tmin = Batch<T, Arch>(epsilon), tmax = Simd<T, Arch>::inf();
     }
 }
 
@@ -84,14 +83,16 @@ template <class T, class Arch, class Packet>
 inline RayLanes<T, Arch> packet_lanes(const Packet& p, const IntervalPacket<T>* iv, LaneMask mask, int o,
                                       T epsilon) noexcept {
     using B = typename Simd<T, Arch>::B;
-    B tmin, tmax, dx, dy, dz;
-    interval_lanes<T, Arch>(iv, o, epsilon, tmin, tmax);
+    B tmin, tmax;
+    Batch3<T, Arch> d;
+    interval_lanes(iv, o, epsilon, tmin, tmax);
     if constexpr (std::is_same_v<Packet, RayPacket<T>>)
-        dx = load_lanes<T, Arch>(p.dx, o), dy = load_lanes<T, Arch>(p.dy, o), dz = load_lanes<T, Arch>(p.dz, o);
+        d = {load_lanes<T, Arch>(p.dx, o), load_lanes<T, Arch>(p.dy, o), load_lanes<T, Arch>(p.dz, o)};
     else
-        dx = B(p.dx), dy = B(p.dy), dz = B(p.dz);
-    return make_lanes<T, Arch>(load_lanes<T, Arch>(p.ox, o), load_lanes<T, Arch>(p.oy, o),
-                               load_lanes<T, Arch>(p.oz, o), dx, dy, dz, mask_lanes<T, Arch>(mask, o), tmin, tmax);
+        d = {B(p.dx), B(p.dy), B(p.dz)};
+    const Batch3<T, Arch> origin{load_lanes<T, Arch>(p.ox, o), load_lanes<T, Arch>(p.oy, o),
+                                 load_lanes<T, Arch>(p.oz, o)};
+    return make_lanes(origin, d, mask_lanes<T, Arch>(mask, o), tmin, tmax);
 }
 
 /// Ray `l` of a packet (general or coherent) with its interval, for the single-ray BVH path.
@@ -165,7 +166,7 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
         } else {
             traverse<T, Arch, F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
         }
-        store_hits<T, Arch>(unscaled(r, g.t), g.id, h.t + o, h.id + o, step);
+        store_hits(unscaled(r, g.t), g.id, h.t + o, h.id + o, step);
     }
 }
 
@@ -219,9 +220,9 @@ inline RayLanes<T, Arch> stream_lanes(const RayStream<T>& rs, std::size_t base, 
         lo[l] = rs.tmin != nullptr ? rs.tmin[i * rs.interval_stride] : epsilon;
         hi[l] = rs.tmax != nullptr ? rs.tmax[i * rs.interval_stride] : std::numeric_limits<T>::infinity();
     }
-    return make_lanes<T, Arch>(B::load_aligned(ox), B::load_aligned(oy), B::load_aligned(oz), B::load_aligned(dx),
-                               B::load_aligned(dy), B::load_aligned(dz), S::lanes((1u << count) - 1u, 0),
-                               B::load_aligned(lo), B::load_aligned(hi));
+    const Batch3<T, Arch> o{B::load_aligned(ox), B::load_aligned(oy), B::load_aligned(oz)};
+    const Batch3<T, Arch> d{B::load_aligned(dx), B::load_aligned(dy), B::load_aligned(dz)};
+    return make_lanes(o, d, S::lanes((1u << count) - 1u, 0), B::load_aligned(lo), B::load_aligned(hi));
 }
 
 /// Every ray of a stream through the BVH, one at a time; `put(i, occluded, t, id)` stores ray i's
@@ -256,7 +257,7 @@ void stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, const HitStrea
         alignas(64) T t[W];
         alignas(64) std::int32_t id[W];
         unscaled(r, g.t).store_aligned(t);
-        store_ids<T, Arch>(g.id, id);
+        store_ids(g.id, id);
         for (int l = 0; l < count; ++l) {
             const std::size_t i = base + std::size_t(l);
             if (hs.t != nullptr) hs.t[i * hs.t_stride] = t[l];

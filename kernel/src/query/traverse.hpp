@@ -20,11 +20,11 @@ namespace {
 /// lies inside (tmin, tmax) (scaled_bounds.hpp) — and t is scaled back after the traversal.
 /// Rare: scalar code.
 template <class T, class Arch>
-void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd) noexcept {
+void rescale_lanes(RayLanes<T, Arch>& r, Mask<T, Arch> odd) noexcept {
     using B = typename Simd<T, Arch>::B;
     constexpr int W = Simd<T, Arch>::W;
     alignas(64) T dx[W], dy[W], dz[W], lo[W], hi[W], scale[W], flag[W];
-    r.dx.store_aligned(dx), r.dy.store_aligned(dy), r.dz.store_aligned(dz);
+    r.d.x.store_aligned(dx), r.d.y.store_aligned(dy), r.d.z.store_aligned(dz);
     r.eps.store_aligned(lo), r.tmax.store_aligned(hi);
     xsimd::select(odd, B(T(1)), B(T(0))).store_aligned(flag);
     for (int l = 0; l < W; ++l) {
@@ -37,7 +37,7 @@ void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd) noexcept
         scale[l] = std::ldexp(T(1), -k);
         scaled_bounds(lo[l], hi[l], scale[l], lo[l], hi[l]);
     }
-    r.dx = B::load_aligned(dx), r.dy = B::load_aligned(dy), r.dz = B::load_aligned(dz);
+    r.d = {B::load_aligned(dx), B::load_aligned(dy), B::load_aligned(dz)};
     r.eps = B::load_aligned(lo), r.tmax = B::load_aligned(hi), r.t_scale = B::load_aligned(scale);
     r.scaled = true;
 }
@@ -45,23 +45,25 @@ void rescale_lanes(RayLanes<T, Arch>& r, typename Simd<T, Arch>::M odd) noexcept
 /// Per-packet terms of W rays: d·d, its reciprocal and root, and which lanes are valid rays
 /// (active, finite, with a non-zero direction and tmin < tmax — else the lane misses,
 /// docs/design.md §5, §14). `tmin`/`tmax` are the interval (the scene's epsilon and +inf by default).
+/// Always inlined: called, it would take o and d in memory (the ABI passes no aggregate of
+/// three vectors in registers) and read them straight back, once per packet.
 template <class T, class Arch>
-inline RayLanes<T, Arch> make_lanes(typename Simd<T, Arch>::B ox, typename Simd<T, Arch>::B oy,
-                                    typename Simd<T, Arch>::B oz, typename Simd<T, Arch>::B dx,
-                                    typename Simd<T, Arch>::B dy, typename Simd<T, Arch>::B dz,
-                                    typename Simd<T, Arch>::M active, typename Simd<T, Arch>::B tmin,
-                                    typename Simd<T, Arch>::B tmax) noexcept {
+[[gnu::always_inline]] inline RayLanes<T, Arch> make_lanes(const Batch3<T, Arch>& o, const Batch3<T, Arch>& d,
+                                                           Mask<T, Arch> active, Batch<T, Arch> tmin,
+                                                           Batch<T, Arch> tmax) noexcept {
     using B = typename Simd<T, Arch>::B;
     const B big(std::numeric_limits<T>::max()), zero(T(0));
-    RayLanes<T, Arch> r{ox, oy, oz, dx, dy, dz, {}, {}, {}, active, tmin, tmax, B(T(1)), false};
-    r.valid = r.valid & (xsimd::abs(ox) <= big) & (xsimd::abs(oy) <= big) & (xsimd::abs(oz) <= big) &
-              (xsimd::abs(dx) <= big) & (xsimd::abs(dy) <= big) & (xsimd::abs(dz) <= big) &
-              ((dx != zero) | (dy != zero) | (dz != zero)) & (tmin < tmax);
-    r.a = dx * dx + dy * dy + dz * dz;
+    // o and d member by member: GCC copies a whole Batch3 in 16-byte pieces, and the 32- or
+    // 64-byte loads of them that follow would wait on store forwarding.
+    RayLanes<T, Arch> r{{o.x, o.y, o.z}, {d.x, d.y, d.z}, {}, {}, {}, active, tmin, tmax, B(T(1)), false};
+    r.valid = r.valid & (xsimd::abs(o.x) <= big) & (xsimd::abs(o.y) <= big) & (xsimd::abs(o.z) <= big) &
+              (xsimd::abs(d.x) <= big) & (xsimd::abs(d.y) <= big) & (xsimd::abs(d.z) <= big) &
+              ((d.x != zero) | (d.y != zero) | (d.z != zero)) & (tmin < tmax);
+    r.a = dot(d, d);
     const auto normal = (r.a >= B(std::numeric_limits<T>::min())) & (r.a <= big);
     if (xsimd::any(r.valid & !normal)) {
         rescale_lanes(r, r.valid & !normal);
-        r.a = r.dx * r.dx + r.dy * r.dy + r.dz * r.dz;
+        r.a = dot(r.d, r.d);
     }
     r.valid = r.valid & (r.a >= B(std::numeric_limits<T>::min())) & (r.a <= big);
     r.inv_a = B(T(1)) / r.a;
@@ -72,7 +74,7 @@ inline RayLanes<T, Arch> make_lanes(typename Simd<T, Arch>::B ox, typename Simd<
 /// The nearest-hit t of each lane in its caller's units: +inf where nothing was committed
 /// below tmax (the traversal starts best_t at tmax), then rescale_lanes undone.
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B unscaled(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B t) noexcept {
+inline Batch<T, Arch> unscaled(const RayLanes<T, Arch>& r, Batch<T, Arch> t) noexcept {
     t = xsimd::select(t < r.tmax, t, Simd<T, Arch>::inf());
     return r.scaled ? t * r.t_scale : t;
 }
@@ -107,8 +109,9 @@ inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, G
     using G = Fetch<T, Arch, K.paired>;
     for (std::size_t i = 0; i < pl.n; i += G::step) {
         typename S::M ok;
-        const auto t = plane_hit<T, Arch>(r, G::at(pl.px, i), G::at(pl.py, i), G::at(pl.pz, i), G::at(pl.nx, i),
-                                          G::at(pl.ny, i), G::at(pl.nz, i), r.eps, ok);
+        const Batch3<T, Arch> p{G::at(pl.px, i), G::at(pl.py, i), G::at(pl.pz, i)};
+        const Batch3<T, Arch> n{G::at(pl.nx, i), G::at(pl.ny, i), G::at(pl.nz, i)};
+        const auto t = plane_hit(r, p, n, r.eps, ok);
         if (g.template add<true>(ok, t, G::at(pl.id, i), r.valid)) return true;
     }
     return false;
@@ -117,16 +120,16 @@ inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, G
 /// One sphere (or a pair, or W leaf spheres) against the rays of `r`: the solve the variant
 /// names (`K.ortho`: the divide-free solve of ortho_solve.hpp).
 template <class T, class Arch, unsigned F, Walk K>
-inline typename Simd<T, Arch>::B sphere_solve(const RayLanes<T, Arch>& r, typename Simd<T, Arch>::B cx,
-                                              typename Simd<T, Arch>::B cy, typename Simd<T, Arch>::B cz,
-                                              typename Simd<T, Arch>::B r2, typename Simd<T, Arch>::M& ok) noexcept {
+inline Batch<T, Arch> sphere_solve(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& centre, Batch<T, Arch> r2,
+                                   Mask<T, Arch>& ok) noexcept {
     ok = r.valid;
+    const Batch3<T, Arch> f = r.o - centre;
     if constexpr (K.ortho)
-        return ortho_sphere<T, Arch>(r.ox - cx, r.oy - cy, r.oz - cz, r2, r.eps, ok);
+        return ortho_sphere(f, r2, r.eps, ok);
     else if constexpr ((F & kTextbook) != 0)
-        return sphere_textbook<T, Arch>(r, cx, cy, cz, r2, r.eps, ok);
+        return sphere_textbook(r, f, r2, r.eps, ok);
     else
-        return sphere_stable<T, Arch>(r, cx, cy, cz, r2, r.eps, ok);
+        return sphere_stable(r, f, r2, r.eps, ok);
 }
 
 /// Visits all objects for one vector of rays; `g` starts at Gather::start(tmax).
@@ -139,8 +142,8 @@ inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T
         const SphereView<T>& sp = s.spheres;
         for (std::size_t i = 0; i < sp.n; i += G::step) {
             typename S::M ok;
-            const auto t = sphere_solve<T, Arch, F, K>(r, G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i),
-                                                           G::at(sp.r2, i), ok);
+            const Batch3<T, Arch> centre{G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i)};
+            const auto t = sphere_solve<T, Arch, F, K>(r, centre, G::at(sp.r2, i), ok);
             if (xsimd::none(ok)) continue;
             if (g.template add<false>(ok, t, G::at(sp.id, i), r.valid)) return;
         }

@@ -20,14 +20,14 @@ namespace {
 /// c0 + c + l % BW). Runs of 8 contiguous pixels are written with plain loops the compiler
 /// vectorizes (widening float t to double).
 template <class T, class Arch>
-inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typename Simd<T, Arch>::B t,
-                        typename Simd<T, Arch>::B id) noexcept {
+inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, Batch<T, Arch> t,
+                        Batch<T, Arch> id) noexcept {
     constexpr int W = Simd<T, Arch>::W;
     constexpr int BW = VectorShape<W>::cols;
     alignas(64) T ts[W];
     alignas(64) std::int32_t ids[W];
     t.store_aligned(ts);
-    store_ids<T, Arch>(id, ids);
+    store_ids(id, ids);
     // Locals: the byte stores below may alias anything, so fields read through `tl` would be
     // reloaded after every store.
     double* const t_out = tl.t_out;
@@ -78,7 +78,7 @@ inline void store_block(const OrthoTile<T>& tl, int r, int c, unsigned bits, typ
 /// The x of each lane of a tile's NSUB vectors per row (lane l: column c0 + k·BW + l % BW, from
 /// `xs`, padded to whole tiles of kTileCols columns) and which of those columns exist (c < w).
 template <class T, class Arch>
-inline void tile_columns(const T* xs, int c0, int w, typename Simd<T, Arch>::B* xv, unsigned* colbits) noexcept {
+inline void tile_columns(const T* xs, int c0, int w, Batch<T, Arch>* xv, unsigned* colbits) noexcept {
     using B = typename Simd<T, Arch>::B;
     constexpr int W = Simd<T, Arch>::W;
     constexpr int BW = VectorShape<W>::cols;
@@ -111,7 +111,7 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
     // Per tile: the x of each lane and which columns exist; rows only change y.
     B xv[NSUB];
     unsigned colbits[NSUB];
-    tile_columns<T, Arch>(tl.xs, tl.c0, tl.w, xv, colbits);
+    tile_columns(tl.xs, tl.c0, tl.w, xv, colbits);
     const M upper = S::lanes(BH > 1 ? ~0u << BW : 0u, 0);  // lanes of a vector's second row
     const M all = S::lanes(~0u, 0);
     for (int r = 0; r < tl.h; r += BH) {
@@ -125,10 +125,10 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
             // Inactive lanes start at −inf: they never commit and never hold up the early exit.
             B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = no_id;
             if constexpr (Planes) {
-                const RayLanes<T, Arch> ray{xv[k], yv, zw, zero, zero, minus_one, B(T(1)), B(T(1)), B(T(1)),
+                const RayLanes<T, Arch> ray{{xv[k], yv, zw}, {zero, zero, minus_one}, B(T(1)), B(T(1)), B(T(1)),
                                             active, eps, S::inf(), B(T(1)), false};
                 Gather<T, Arch, false> g{best_t, best_id, active};
-                planes_nearest<T, Arch>(tl.planes, ray, g);
+                planes_nearest(tl.planes, ray, g);
                 best_t = g.t, best_id = g.id;
             }
             const int row_lo = tl.r0 + r, row_hi = row_lo + BH - 1;
@@ -138,11 +138,12 @@ void ortho_tile_kernel(const OrthoTile<T>& tl) noexcept {
                     if (row_hi < tl.row0[i] || row_lo > tl.row1[i]) continue;
                 }
                 M ok = active;
-                const B t = ortho_sphere<T, Arch>(xv[k] - B(tl.cx[i]), yv - B(tl.cy[i]), B(tl.fz[i]), tl.r2[i], eps, ok);
+                const Batch3<T, Arch> f{xv[k] - B(tl.cx[i]), yv - B(tl.cy[i]), B(tl.fz[i])};
+                const B t = ortho_sphere(f, B(tl.r2[i]), eps, ok);
                 if (xsimd::none(ok)) continue;
                 S::template commit<true>(ok, t, B(tl.id[i]), best_t, best_id);
             }
-            store_block<T, Arch>(tl, r, k * BW, bits, best_t, best_id);
+            store_block(tl, r, k * BW, bits, best_t, best_id);
         }
     }
 }

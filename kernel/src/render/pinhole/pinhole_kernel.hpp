@@ -13,26 +13,12 @@ namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
 
-/// sphere_stable (intersect_sphere.hpp) with the eye-only terms hoisted: fx, fy, fz = e − c and
-/// c = |f|² − r² are the values that function computes from r.ox = e, given here per view.
+/// sphere_stable (intersect_sphere.hpp) with the eye-only terms hoisted: f = e − centre and
+/// c = |f|² − r² are the values that function computes from r.o = e, given here per view.
 template <class T, class Arch>
-inline typename Simd<T, Arch>::B pinhole_sphere(const RayLanes<T, Arch>& r, T fx_s, T fy_s, T fz_s, T c_s, T r2_s,
-                                                typename Simd<T, Arch>::M& ok) noexcept {
-    using S = Simd<T, Arch>;
-    using B = typename S::B;
-    const B fx(fx_s), fy(fy_s), fz(fz_s);
-    const B bp = -(fx * r.dx + fy * r.dy + fz * r.dz);
-    const B k = bp * r.inv_a;
-    const B gx = fx + k * r.dx, gy = fy + k * r.dy, gz = fz + k * r.dz;
-    const B delta = B(r2_s) - (gx * gx + gy * gy + gz * gz);
-    ok = r.valid & (delta >= B(T(0)));
-    if (xsimd::none(ok)) return B(T(0));
-    const B sq = r.sqrt_a * xsimd::sqrt(delta);
-    const auto ahead = bp > B(T(0));
-    const B q = bp + xsimd::select(ahead, sq, -sq);
-    const B t_cq = B(c_s) / q;
-    const B t_qa = q * r.inv_a;
-    return S::choose_root(xsimd::select(ahead, t_cq, t_qa), xsimd::select(ahead, t_qa, t_cq), r.eps, ok);
+inline Batch<T, Arch> pinhole_sphere(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& f, Batch<T, Arch> c,
+                                     Batch<T, Arch> r2, Mask<T, Arch>& ok) noexcept {
+    return stable_roots(r, f, r2, r.eps, ok, [c] { return c; });
 }
 
 template <class T, class Arch, bool Planes, bool Binned>
@@ -43,14 +29,14 @@ void pinhole_tile_kernel(const PinholeTile<T>& tl) noexcept {
     // Lanes per vector; columns and rows per vector; vectors per tile row; all lanes.
     constexpr int W = S::W, BW = VectorShape<W>::cols, BH = VectorShape<W>::rows, NSUB = VectorShape<W>::per_tile_row;
     constexpr unsigned kFull = (1u << W) - 1u;
-    const B ex(tl.ex), ey(tl.ey), ez(tl.ez);
+    const Batch3<T, Arch> eye{B(tl.ex), B(tl.ey), B(tl.ez)};
     OrthoTile<T> out{};
     out.hres = tl.hres, out.vres = tl.vres, out.c0 = tl.c0, out.r0 = tl.r0;
     out.t_out = tl.t_out, out.id_out = tl.id_out, out.palette8 = tl.palette8, out.rgb8_out = tl.rgb8_out;
 
     B xv[NSUB];
     unsigned colbits[NSUB];
-    tile_columns<T, Arch>(tl.xs, tl.c0, tl.w, xv, colbits);
+    tile_columns(tl.xs, tl.c0, tl.w, xv, colbits);
     const M upper = S::lanes(BH > 1 ? ~0u << BW : 0u, 0);
     const M all = S::lanes(~0u, 0);
     for (int r = 0; r < tl.h; r += BH) {
@@ -68,7 +54,7 @@ void pinhole_tile_kernel(const PinholeTile<T>& tl) noexcept {
             const B dz = (xv[k] * B(tl.uz) + yv * B(tl.vz)) - B(tl.dwz);
             const B inv = B(T(1)) / xsimd::sqrt((dx * dx + dy * dy) + dz * dz);
             const RayLanes<T, Arch> ray =
-                make_lanes<T, Arch>(ex, ey, ez, dx * inv, dy * inv, dz * inv, active, B(tl.epsilon), S::inf());
+                make_lanes(eye, {dx * inv, dy * inv, dz * inv}, active, B(tl.epsilon), S::inf());
             // Inactive lanes start at −inf: they never commit and never hold up the early exit.
             B best_t = full ? S::inf() : xsimd::select(active, S::inf(), -S::inf()), best_id = S::no_id();
             for (std::size_t i = 0; i < tl.ns; ++i) {
@@ -77,16 +63,17 @@ void pinhole_tile_kernel(const PinholeTile<T>& tl) noexcept {
                     if (row_hi < tl.row0[i] || row_lo > tl.row1[i]) continue;
                 }
                 M ok;
-                const B t = pinhole_sphere<T, Arch>(ray, tl.fx[i], tl.fy[i], tl.fz[i], tl.c[i], tl.r2[i], ok);
+                const Batch3<T, Arch> f{B(tl.fx[i]), B(tl.fy[i]), B(tl.fz[i])};
+                const B t = pinhole_sphere(ray, f, B(tl.c[i]), B(tl.r2[i]), ok);
                 if (xsimd::none(ok)) continue;
                 S::template commit<true>(ok, t, B(tl.id[i]), best_t, best_id);
             }
             if constexpr (Planes) {
                 Gather<T, Arch, false> g{best_t, best_id, active};
-                planes_nearest<T, Arch>(tl.planes, ray, g);
+                planes_nearest(tl.planes, ray, g);
                 best_t = g.t, best_id = g.id;
             }
-            store_block<T, Arch>(out, r, k * BW, bits, unscaled(ray, best_t), best_id);
+            store_block(out, r, k * BW, bits, unscaled(ray, best_t), best_id);
         }
     }
 }
