@@ -71,7 +71,7 @@ inline constexpr unsigned kHullLevels = 2;
 /// The spheres of the BVH against the rays of `r` (kStep rays; lanes 2l, 2l + 1 for ray l when
 /// `K.paired`), committed into `g`. Returns true when an occlusion query may stop (every valid
 /// lane occluded).
-template <class T, class Arch, unsigned F, Walk K>
+template <unsigned F, Walk K, class T, class Arch>
 bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r,
                 Gather<T, Arch, K.any_hit>& g) noexcept {
     using S = Simd<T, Arch>;
@@ -118,7 +118,7 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
             for (std::uint32_t i = e.first; i < e.first + e.count; i += std::uint32_t(G::step)) {
                 typename S::M ok;
                 const Batch3<T, Arch> centre{G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i)};
-                const auto t = sphere_solve<T, Arch, F, K>(r, centre, G::at(sp.r2, i), ok);
+                const auto t = sphere_solve<F, K>(r, centre, G::at(sp.r2, i), ok);
                 if (xsimd::none(ok)) continue;
                 if (g.template add<true>(ok, t, G::at(sp.id, i), r.valid)) return true;
             }

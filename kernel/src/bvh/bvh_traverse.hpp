@@ -131,7 +131,7 @@ inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, fl
 
 /// The nearest hit (or, `K.any_hit`, whether any) of the one ray broadcast in `r` over the BVH's
 /// spheres. `best_t`/`best_id` start at (tmax, −1); t stays in r's (rescaled) units.
-template <class T, class Arch, unsigned F, Walk K>
+template <unsigned F, Walk K, class T, class Arch>
 bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r, const BoxRay& br, T tmin,
              T& best_t, std::int32_t& best_id) noexcept {
     using S = Simd<T, Arch>;
@@ -150,7 +150,7 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
                 typename S::M ok;
                 const Batch3<T, Arch> centre{B::load_unaligned(sp.cx + i), B::load_unaligned(sp.cy + i),
                                              B::load_unaligned(sp.cz + i)};
-                const B t = sphere_solve<T, Arch, F, K>(r, centre, B::load_unaligned(sp.r2 + i), ok);
+                const B t = sphere_solve<F, K>(r, centre, B::load_unaligned(sp.r2 + i), ok);
                 if (xsimd::none(ok)) continue;
                 if constexpr (K.any_hit) {
                     if (xsimd::any(ok & (t < B(best_t)))) return true;
@@ -209,12 +209,12 @@ bool bvh_query(const SceneView<T>& s, const T o[3], const T d[3], T tmin, T tmax
     if ((F & kSpheres) != 0 && !bvh.nodes.empty()) {
         const T dr[3] = {lane0(r.d.x), lane0(r.d.y), lane0(r.d.z)};
         const BoxRay br = query_box_ray<T, F>(bvh, o, dr);
-        if (bvh_ray<T, Arch, F, K>(s.spheres, bvh, r, br, lo, best, id)) return true;
+        if (bvh_ray<F, K>(s.spheres, bvh, r, br, lo, best, id)) return true;
     }
     if constexpr ((F & kPlanes) != 0) {
         Gather<T, Arch, K.any_hit> g{B(best), B(encode_id<T>(id)), S::none()};
         if constexpr (K.any_hit) g.t = r.tmax;
-        planes_nearest<T, Arch, Walk{.any_hit = K.any_hit}>(s.planes, r, g);
+        planes_nearest<Walk{.any_hit = K.any_hit}>(s.planes, r, g);
         if constexpr (K.any_hit) return xsimd::any(g.hit);
         alignas(64) std::int32_t ids[S::W];
         store_ids(g.id, ids);

@@ -14,7 +14,7 @@ enum Feature : unsigned {
 inline constexpr unsigned kVariantCount = 8;
 
 /// How one walk over the objects runs, chosen at compile time and named at the call:
-/// `traverse<T, Arch, F, Walk{.paired = true, .any_hit = true}>`.
+/// `traverse<F, Walk{.paired = true, .any_hit = true}>`.
 struct Walk {
     bool paired = false;   ///< 16-lane float: lanes 2l, 2l + 1 hold ray l against two objects (Fetch)
     bool ortho = false;    ///< d = (0, 0, −1): the divide-free solve of ortho_solve.hpp

@@ -126,12 +126,12 @@ inline bool is_ortho(const Packet& p) noexcept {
 /// A packet's vector of rays over a BVH scene: the spheres by the packet traversal, then the
 /// planes (ties broken by id, as the spheres came out of id order).
 /// `K.paired` is the packet's pairing (kPaired).
-template <class T, class Arch, unsigned F, Walk K>
+template <unsigned F, Walk K, class T, class Arch>
 inline void bvh_packet_query(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, K.any_hit>& g) noexcept {
     if constexpr ((F & kSpheres) != 0) {
-        if (!s.bvh->nodes.empty() && bvh_packet<T, Arch, F, K>(s.spheres, *s.bvh, r, g)) return;
+        if (!s.bvh->nodes.empty() && bvh_packet<F, K>(s.spheres, *s.bvh, r, g)) return;
     }
-    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, K>(s.planes, r, g);
+    if constexpr ((F & kPlanes) != 0) planes_nearest<K>(s.planes, r, g);
 }
 
 /// Nearest hits of a packet (general or coherent) with optional intervals.
@@ -158,13 +158,13 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
         auto g = Gather<T, Arch, false>::start(r.tmax);
         if (s.bvh != nullptr) {
             if (ortho)
-                bvh_packet_query<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
+                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
             else
-                bvh_packet_query<T, Arch, F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
+                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
         } else if (ortho) {
-            traverse<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
+            traverse<F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
         } else {
-            traverse<T, Arch, F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
+            traverse<F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
         }
         store_hits(unscaled(r, g.t), g.id, h.t + o, h.id + o, step);
     }
@@ -192,9 +192,9 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
         auto g = Gather<T, Arch, true>::start(r.tmax);
         if (xsimd::any(r.valid)) {
             if (s.bvh != nullptr)
-                bvh_packet_query<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
+                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
             else
-                traverse<T, Arch, F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
+                traverse<F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
         }
         const unsigned bits = S::bits(g.hit);
         for (int l = 0; l < step; ++l) {
@@ -253,7 +253,7 @@ void stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, const HitStrea
         const int count = int(rs.count - base < std::size_t(W) ? rs.count - base : std::size_t(W));
         const auto r = stream_lanes<T, Arch>(rs, base, count, s.epsilon);
         auto g = Gather<T, Arch, false>::start(r.tmax);
-        traverse<T, Arch, F>(s, r, g);
+        traverse<F>(s, r, g);
         alignas(64) T t[W];
         alignas(64) std::int32_t id[W];
         unscaled(r, g.t).store_aligned(t);
@@ -278,7 +278,7 @@ void occluded_stream_kernel(const SceneView<T>& s, const RayStream<T>& rs, std::
         const int count = int(rs.count - base < std::size_t(W) ? rs.count - base : std::size_t(W));
         const auto r = stream_lanes<T, Arch>(rs, base, count, s.epsilon);
         auto g = Gather<T, Arch, true>::start(r.tmax);
-        if (xsimd::any(r.valid)) traverse<T, Arch, F, Walk{.any_hit = true}>(s, r, g);
+        if (xsimd::any(r.valid)) traverse<F, Walk{.any_hit = true}>(s, r, g);
         const unsigned bits = S::bits(g.hit);
         for (int l = 0; l < count; ++l) out[base + std::size_t(l)] = std::uint8_t((bits >> l) & 1u);
     }

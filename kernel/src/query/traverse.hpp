@@ -103,7 +103,7 @@ struct Fetch {
 /// Every plane against W rays. Planes are visited after spheres (or after a tile's
 /// front-to-back spheres), so ids are not increasing here: ties are broken explicitly.
 /// Returns true when an occlusion query may stop.
-template <class T, class Arch, Walk K = Walk{}>
+template <Walk K = Walk{}, class T, class Arch>
 inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, Gather<T, Arch, K.any_hit>& g) noexcept {
     using S = Simd<T, Arch>;
     using G = Fetch<T, Arch, K.paired>;
@@ -119,7 +119,7 @@ inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, G
 
 /// One sphere (or a pair, or W leaf spheres) against the rays of `r`: the solve the variant
 /// names (`K.ortho`: the divide-free solve of ortho_solve.hpp).
-template <class T, class Arch, unsigned F, Walk K>
+template <unsigned F, Walk K, class T, class Arch>
 inline Batch<T, Arch> sphere_solve(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& centre, Batch<T, Arch> r2,
                                    Mask<T, Arch>& ok) noexcept {
     ok = r.valid;
@@ -134,7 +134,7 @@ inline Batch<T, Arch> sphere_solve(const RayLanes<T, Arch>& r, const Batch3<T, A
 
 /// Visits all objects for one vector of rays; `g` starts at Gather::start(tmax).
 /// Spheres come in id order (per lane), so their commits need no tie-break.
-template <class T, class Arch, unsigned F, Walk K = Walk{}>
+template <unsigned F, Walk K = Walk{}, class T, class Arch>
 inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T, Arch, K.any_hit>& g) noexcept {
     using S = Simd<T, Arch>;
     using G = Fetch<T, Arch, K.paired>;
@@ -143,12 +143,12 @@ inline void traverse(const SceneView<T>& s, const RayLanes<T, Arch>& r, Gather<T
         for (std::size_t i = 0; i < sp.n; i += G::step) {
             typename S::M ok;
             const Batch3<T, Arch> centre{G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i)};
-            const auto t = sphere_solve<T, Arch, F, K>(r, centre, G::at(sp.r2, i), ok);
+            const auto t = sphere_solve<F, K>(r, centre, G::at(sp.r2, i), ok);
             if (xsimd::none(ok)) continue;
             if (g.template add<false>(ok, t, G::at(sp.id, i), r.valid)) return;
         }
     }
-    if constexpr ((F & kPlanes) != 0) planes_nearest<T, Arch, K>(s.planes, r, g);
+    if constexpr ((F & kPlanes) != 0) planes_nearest<K>(s.planes, r, g);
 }
 
 }  // namespace
