@@ -9,6 +9,7 @@
 // What this saves over one traversal per ray: the pops, sorts and branches are paid once per
 // packet, and a leaf costs count/step solves instead of one per ray.
 #include "bvh/bvh_packet_box.hpp"
+#include "bvh/bvh_packet_rays.hpp"
 #include "bvh/bvh_stack.hpp"
 #include "common/set_bits.hpp"
 
@@ -68,101 +69,115 @@ inline bool coherent(const Packet& p, LaneMask mask, double extent) noexcept {
 /// 1.06 / 1.51 / 1.56, never 1.22 / 1.29 / 1.18, two levels 1.15 / 1.36 / 1.19 (one loaded run).
 inline constexpr unsigned kHullLevels = 2;
 
-/// The spheres of the BVH against the rays of `r` (kStep rays; lanes 2l, 2l + 1 for ray l when
+// bvh_packet's steps follow, each always inlined (as are packet_rays and narrow): they are its
+// body in named parts, and the walk compiles as the one function it was. Left to the inliner,
+// packet_rays and child_rays were calls on some ISAs (SSE4.2, AVX-512): one per node visited.
+
+/// An entry of the walk: a node (count 0) or a leaf's spheres [first, first + count), the least
+/// entry distance of its rays, which rays entered it, and its level.
+struct PacketEntry {
+    std::uint32_t first, count;
+    float t;
+    unsigned rays, depth;
+};
+
+/// The rays of `rays` that still enter an entry at distance `t`: live, and t not beyond their
+/// nearest hit.
+template <int N>
+[[gnu::always_inline]]
+inline unsigned entering(const PacketRays<N>& p, unsigned rays, float t) noexcept {
+    unsigned out = 0;
+    for (const int l : set_bits(rays & p.live)) {
+        if (t <= p.best_box[l]) out |= 1u << l;
+    }
+    return out;
+}
+
+/// The spheres [first, first + count) of a leaf against the rays of `r` (G::step at a time),
+/// committed into `g`; ties need the break, leaves coming out of id order. Returns true when an
+/// occlusion query may stop.
+template <unsigned F, Walk K, class T, class Arch>
+[[gnu::always_inline]]
+inline bool leaf_hits(const SphereView<T>& sp, std::uint32_t first, std::uint32_t count, const RayLanes<T, Arch>& r,
+                      Gather<T, Arch, K.any_hit>& g) noexcept {
+    using G = Fetch<T, Arch, K.paired>;
+    for (std::uint32_t i = first; i < first + count; i += std::uint32_t(G::step)) {
+        Mask<T, Arch> ok;
+        const Batch3<T, Arch> centre{G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i)};
+        const auto t = sphere_solve<F, K>(r, centre, G::at(sp.r2, i), ok);
+        if (xsimd::none(ok)) continue;
+        if (g.template add<true>(ok, t, G::at(sp.id, i), r.valid)) return true;
+    }
+    return false;
+}
+
+/// Per child of a node: the rays that may enter it and the least of their entry distances
+/// (+inf where none does).
+struct ChildRays {
+    alignas(64) float t[kBvhWidth];
+    unsigned rays[kBvhWidth];
+};
+
+/// Which of `rays` may enter each child of `nd`. Rays that share a hull are tested as one in the
+/// top kHullLevels levels (`by_hull`): all of them enter the children the hull's box test keeps.
+/// Otherwise, and below those levels, ray by ray (node_hits).
+template <class Arch, int N>
+[[gnu::always_inline]]
+inline void child_rays(const BvhNode& nd, const PacketRays<N>& p, unsigned rays, bool by_hull,
+                       ChildRays& ch) noexcept {
+    for (float& v : ch.t) v = INFINITY;
+    for (unsigned& m : ch.rays) m = 0;
+    if (by_hull) {
+        for (const int c : set_bits(node_hits_hull<Arch>(nd, p.box, p.hull_tmin, p.hull_best, ch.t))) ch.rays[c] = rays;
+        return;
+    }
+    for (const int l : set_bits(rays)) {
+        alignas(64) float tn[kBvhWidth];
+        unsigned bits = 0xFFu;
+        if (p.br[l].all)
+            for (float& v : tn) v = -INFINITY;
+        else
+            bits = node_hits<Arch>(nd, p.br[l], p.tmin_box[l], p.best_box[l], tn);
+        for (const int c : set_bits(bits)) {
+            ch.rays[c] |= 1u << l;
+            ch.t[c] = tn[c] < ch.t[c] ? tn[c] : ch.t[c];
+        }
+    }
+}
+
+/// Pushes the children of `nd` that some ray enters (empty slots never), nearest on top.
+[[gnu::always_inline]]
+inline void push_children(BvhStack<PacketEntry>& stack, const BvhNode& nd, const ChildRays& ch,
+                          unsigned depth) noexcept {
+    const int base = stack.mark();
+    for (int c = 0; c < kBvhWidth; ++c) {
+        if (ch.rays[c] == 0 || (nd.count[c] == 0 && nd.box[0][c] == INFINITY)) continue;
+        stack.push_by_distance(base, {nd.first[c], nd.count[c], ch.t[c], ch.rays[c], depth});
+    }
+}
+
+/// The spheres of the BVH against the rays of `r` (kRays rays; lanes 2l, 2l + 1 for ray l when
 /// `K.paired`), committed into `g`. Returns true when an occlusion query may stop (every valid
 /// lane occluded).
 template <unsigned F, Walk K, class T, class Arch>
 bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r,
                 Gather<T, Arch, K.any_hit>& g) noexcept {
-    using S = Simd<T, Arch>;
-    using G = Fetch<T, Arch, K.paired>;
-    constexpr int W = S::W;
-    constexpr int N = K.paired ? W / 2 : W;      // rays in the vector
-    constexpr int lane = K.paired ? 2 : 1;       // lane of ray l: lane·l
-    alignas(64) T ox[W], oy[W], oz[W], dx[W], dy[W], dz[W], lo[W], hi[W];
-    r.o.x.store_aligned(ox), r.o.y.store_aligned(oy), r.o.z.store_aligned(oz);
-    r.d.x.store_aligned(dx), r.d.y.store_aligned(dy), r.d.z.store_aligned(dz);
-    r.eps.store_aligned(lo), r.tmax.store_aligned(hi);
-    const unsigned valid = S::bits(r.valid);
-    BoxRay br[N];
-    float tmin_box[N], best_box[N];
-    unsigned live = 0;
-    for (int l = 0; l < N; ++l) {
-        const int k = lane * l;
-        if (((valid >> k) & 1u) == 0) continue;
-        const T o[3] = {ox[k], oy[k], oz[k]}, d[3] = {dx[k], dy[k], dz[k]};
-        br[l] = query_box_ray<T, F>(bvh, o, d);
-        tmin_box[l] = float_below(double(lo[k]) * br[l].to_box);
-        best_box[l] = float_above(double(hi[k]) * br[l].to_box);
-        live |= 1u << l;
-    }
-    // Rays that share a hull are tested as one in the top kHullLevels levels (bvh_packet_box.hpp);
-    // the others, and every ray below those levels, ray by ray.
-    const bool hull = live != 0 && hull_fits(br, live);
-    const PacketBox box = hull ? PacketBox::of(br, live) : PacketBox{};
-    float hull_tmin = INFINITY, hull_best = -INFINITY;
-    for (const int l : set_bits(live)) {
-        hull_tmin = std::min(hull_tmin, tmin_box[l]), hull_best = std::max(hull_best, best_box[l]);
-    }
-    struct Entry { std::uint32_t first, count; float t; unsigned rays, depth; };
-    BvhStack<Entry> stack;
-    if (live != 0) stack.push({0, 0, -INFINITY, live, 0});
+    PacketRays<kRays<T, Arch, K>> p = packet_rays<F, K>(bvh, r);
+    BvhStack<PacketEntry> stack;
+    if (p.live != 0) stack.push({0, 0, -INFINITY, p.live, 0});
     while (!stack.empty()) {
-        const Entry e = stack.pop();
-        unsigned rays = 0;
-        for (const int l : set_bits(e.rays & live)) {
-            if (e.t <= best_box[l]) rays |= 1u << l;
-        }
+        const PacketEntry e = stack.pop();
+        const unsigned rays = entering(p, e.rays, e.t);
         if (rays == 0) continue;
         if (e.count > 0) {
-            for (std::uint32_t i = e.first; i < e.first + e.count; i += std::uint32_t(G::step)) {
-                typename S::M ok;
-                const Batch3<T, Arch> centre{G::at(sp.cx, i), G::at(sp.cy, i), G::at(sp.cz, i)};
-                const auto t = sphere_solve<F, K>(r, centre, G::at(sp.r2, i), ok);
-                if (xsimd::none(ok)) continue;
-                if (g.template add<true>(ok, t, G::at(sp.id, i), r.valid)) return true;
-            }
-            if constexpr (K.any_hit) {
-                const unsigned hit = S::bits(g.hit);
-                for (int l = 0; l < N; ++l)
-                    if (((hit >> (lane * l)) & (K.paired ? 3u : 1u)) != 0) live &= ~(1u << l);
-            } else {
-                alignas(64) T ts[W];
-                g.t.store_aligned(ts);
-                hull_best = -INFINITY;
-                for (const int l : set_bits(live)) {
-                    const T t = K.paired && ts[2 * l + 1] < ts[2 * l] ? ts[2 * l + 1] : ts[lane * l];
-                    best_box[l] = float_above(double(t) * br[l].to_box);
-                    hull_best = std::max(hull_best, best_box[l]);
-                }
-            }
+            if (leaf_hits<F, K>(sp, e.first, e.count, r, g)) return true;
+            narrow<K>(p, g);
             continue;
         }
         const BvhNode& nd = bvh.nodes[e.first];
-        alignas(64) float child_t[kBvhWidth];
-        unsigned child_rays[kBvhWidth] = {};
-        for (float& v : child_t) v = INFINITY;
-        if (hull && e.depth < kHullLevels) {
-            for (const int c : set_bits(node_hits_hull<Arch>(nd, box, hull_tmin, hull_best, child_t))) child_rays[c] = rays;
-            rays = 0;
-        }
-        for (const int l : set_bits(rays)) {
-            alignas(64) float tn[kBvhWidth];
-            unsigned bits = 0xFFu;
-            if (br[l].all)
-                for (float& v : tn) v = -INFINITY;
-            else
-                bits = node_hits<Arch>(nd, br[l], tmin_box[l], best_box[l], tn);
-            for (const int c : set_bits(bits)) {
-                child_rays[c] |= 1u << l;
-                child_t[c] = tn[c] < child_t[c] ? tn[c] : child_t[c];
-            }
-        }
-        const int base = stack.mark();
-        for (int c = 0; c < kBvhWidth; ++c) {
-            if (child_rays[c] == 0 || (nd.count[c] == 0 && nd.box[0][c] == INFINITY)) continue;
-            stack.push_by_distance(base, {nd.first[c], nd.count[c], child_t[c], child_rays[c], e.depth + 1});
-        }
+        ChildRays ch;
+        child_rays<Arch>(nd, p, rays, p.hull && e.depth < kHullLevels, ch);
+        push_children(stack, nd, ch, e.depth + 1);
     }
     return false;
 }
