@@ -2,6 +2,7 @@
 // every failure is one line on stderr and exit status 2, earlier outputs survive unchanged and
 // no temporary file is left.
 #include "cli_run.hpp"
+#include "sanitized.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,11 +25,7 @@ using Names = std::vector<std::string>;
 
 // Under AddressSanitizer the tool reserves terabytes of shadow address space, so an
 // address-space limit stops it before main; those cases run in the Release suite.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+using lctest::kSanitized;
 
 TEST_F(CliTest, FileSizeLimitOnPngFailsCleanly) {
     dir.write("out.png", "old picture");

@@ -1,6 +1,8 @@
 // `cast` streams: its peak resident memory does not grow with the number of rays
 // (docs/design.md §15; issue: a 10^7-ray cast stays under 100 MB). The rays are generated
 // into a pipe and the answers checked line by line as they come out of another pipe.
+#include "sanitized.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -15,11 +17,8 @@
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;  // shadow memory: absolute sizes mean nothing, growth still does
-#else
-constexpr bool kSanitized = false;
-#endif
+// Under a sanitizer, shadow memory: absolute sizes mean nothing, growth still does.
+using lctest::kSanitized;
 
 /// Ray i hits fig3-18's sphere (t = 15) or misses it, by a pseudo-random bit of i.
 bool hits(std::uint64_t i) { return ((i * 0x9E3779B97F4A7C15ULL) >> 63) != 0; }

@@ -2,6 +2,7 @@
 // untouched; --max-scene-bytes and --max-scene-objects raise the limits; an endless standard
 // input ends in an error, not in growing memory.
 #include "cli_run.hpp"
+#include "sanitized.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,12 +13,6 @@ namespace {
 using lanecast::testing::CliTest;
 using lanecast::testing::read_file;
 using lanecast::testing::RunResult;
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kLimitsSanitized = true;
-#else
-constexpr bool kLimitsSanitized = false;
-#endif
 
 const std::string kLimitsSphere = R"({"type": "sphere", "center": [0, 0, 100], "radius": 1, "color": [1, 1, 1]})";
 const std::string kTwoSpheres = "{\"objects\": [" + kLimitsSphere + ", " + kLimitsSphere + "]}";
@@ -59,7 +54,7 @@ TEST_F(CliSceneLimits, EndlessStandardInputIsRefused) {
 }
 
 TEST_F(CliSceneLimits, EndlessStandardInputWithoutNulStopsAtTheLimit) {
-    if (kLimitsSanitized) GTEST_SKIP() << "sanitizer runtimes reserve more address space than the limit";
+    if (lctest::kSanitized) GTEST_SKIP() << "sanitizer runtimes reserve more address space than the limit";
     // Under an address-space limit: a reader that went on would fail with bad_alloc, not hang the machine.
     expect_refused(cast("--scene - --max-scene-bytes 1MiB", "yes '[' | prlimit --as=800000000"),
                    "<stdin>: larger than the limit of 1048576 bytes");

@@ -64,4 +64,3 @@ target_link_libraries(kernel_pinhole_test PRIVATE lanecast_kernel_test_support l
 
 # ErrorCode on every failure site, Expected::value() on a failure, out of memory (docs/design.md §15).
 lanecast_add_test(kernel_error_codes_test error_codes_test.cpp)
-target_link_libraries(kernel_error_codes_test PRIVATE lanecast_kernel_test_support)

@@ -1,6 +1,7 @@
 #pragma once
 /// \file sanitized.hpp
-/// Test sizes for sanitized builds. Under AddressSanitizer+UBSan or ThreadSanitizer the kernel
+/// Whether this is a sanitized build (kSanitized; every test program has tests/common on its
+/// include path), and test sizes for one. Under AddressSanitizer+UBSan or ThreadSanitizer the kernel
 /// runs 5–20× slower, and the few suites that render 10^5-sphere scenes unbinned, or the
 /// chapter's opener through the packet path, took half of CI's sanitizer stage. Under a sanitizer
 /// they run the same cases on smaller views and fewer rays: the sanitizers look for memory and
