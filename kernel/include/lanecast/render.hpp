@@ -55,12 +55,23 @@ struct Camera {
     PinholeCamera pinhole{};
 };
 
+/// What a render's hit pass touched (docs/design.md §10, §13), filled when RenderOptions::stats
+/// is set: the numbers behind "a view touches only what it needs". Counts are summed over the
+/// render's threads and do not depend on their number.
+struct RenderStats {
+    std::uint64_t nodes_visited = 0;   ///< BVH nodes whose 8 children were tested (culled renders)
+    std::uint64_t leaves_visited = 0;  ///< BVH leaves whose spheres were projected
+    std::uint64_t sphere_tiles = 0;    ///< sphere–tile pairs handed to the tile kernel
+    std::uint64_t spheres_tested = 0;  ///< distinct spheres solved for at least one pixel
+};
+
 struct RenderOptions {
     Precision precision = Precision::f32;
     Tracer tracer = Tracer::colour;
     int threads = 0;       ///< 0 = all cores
-    bool binning = true;   ///< bin spheres into screen tiles (same answers, faster)
+    bool binning = true;   ///< cull by screen tiles, through the BVH at scale (same answers, faster)
     Camera camera{};       ///< orthographic by default
+    RenderStats* stats = nullptr;  ///< when set, overwritten with the hit pass's counts
 };
 
 /// Why `camera` cannot render (one line, e.g. "camera: eye equals look_at"), or "" when it can.
