@@ -9,7 +9,7 @@ include(isa.cmake)
 
 # One folder a layer (docs/design.md, Architecture): common/ (lanes, ids, status), scene/ (the SoA store),
 # isa/ (the per-ISA tables and the run-time pick), geometry/ (the solves), query/ (packet and
-# stream entry kernels), bvh/ (build and traversal), render/ (tracers, display, the two cameras).
+# stream entry kernels), bvh/ (build and traversal), render/ (tracers, display, the two cameras, the culled pass).
 add_library(lanecast_kernel
   src/common/version.cpp
   src/common/status.cpp
@@ -21,6 +21,7 @@ add_library(lanecast_kernel
   src/bvh/bvh_morton.cpp
   src/bvh/bvh_scene.cpp
   src/render/render.cpp
+  src/render/render_kernels.cpp
   src/render/camera.cpp
   src/render/tracers.cpp
   src/render/display.cpp
@@ -30,6 +31,7 @@ add_library(lanecast_kernel
   src/render/pinhole/pinhole_packets.cpp
   src/render/pinhole/pinhole_bins.cpp
   src/render/pinhole/pinhole_render.cpp
+  src/render/cull/cull_render.cpp
   ${lanecast_isa_sources})
 add_library(lanecast::kernel ALIAS lanecast_kernel)
 # Static (the default) or shared (-DBUILD_SHARED_LIBS=ON), position-independent either way so

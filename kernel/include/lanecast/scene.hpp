@@ -38,7 +38,8 @@ enum class Isa { best, sse4_2, avx2, avx512 };
 [[nodiscard]] LANECAST_API std::vector<Isa> compiled_isas();
 
 /// The acceleration structure over the spheres (docs/design.md §12). `automatic` builds a BVH
-/// when the scene has more spheres than the measured crossover; `none` and `bvh` force it.
+/// when the scene has more spheres than the measured crossover, and renders walk it from their
+/// own crossovers on (§10, §13); `none` and `bvh` force either, for every query and render.
 /// It changes speed only: every query returns the same id and the same t bits either way.
 enum class Accel { automatic, none, bvh };
 

@@ -1,4 +1,5 @@
 // lanecast::render: validates the view, runs the hit pass, then the tracer turns hits into colours.
+#include "render/cull/cull_render.hpp"
 #include "render/ortho/ortho_render.hpp"
 #include "render/pinhole/pinhole_basis.hpp"
 #include "render/pinhole/pinhole_render.hpp"
@@ -125,6 +126,14 @@ Admission admit(const Scene& scene, const ViewPlane& vp, const RenderOptions& op
 }
 
 void hit_pass(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& opt, const detail::HitTargets& out) {
+    if (opt.stats != nullptr) *opt.stats = RenderStats{};
+    if (opt.binning && detail::culls(m, vp, opt.camera)) {
+        if (opt.precision == Precision::f32)
+            detail::render_hits_culled<float>(m, vp, opt, thread_count(opt), out);
+        else
+            detail::render_hits_culled<double>(m, vp, opt, thread_count(opt), out);
+        return;
+    }
     if (opt.camera.projection == Projection::pinhole) {
         if (opt.precision == Precision::f32)
             detail::render_hits_pinhole<float>(m, vp, opt, thread_count(opt), out);

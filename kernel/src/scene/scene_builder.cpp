@@ -189,7 +189,7 @@ Expected<Scene> SceneBuilder::build(Precisions p) const try {
     const bool bvh = accel_ == Accel::bvh || (accel_ == Accel::automatic && impl->spheres >= detail::kBvhCrossover);
     if (bvh && !spheres_.empty()) {
         order = detail::build_scene_bvh(spheres_, impl->kernels.f32.lanes, impl->bvh);
-        impl->accel = Accel::bvh;
+        impl->accel = Accel::bvh, impl->accel_forced = accel_ == Accel::bvh;
     } else {
         order.resize(impl->spheres);
         for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(k);

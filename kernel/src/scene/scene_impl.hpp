@@ -55,6 +55,7 @@ struct Scene::Impl {
     unsigned variant = 0;  ///< detail::Feature bits
     detail::KernelSet kernels{};
     Accel accel = Accel::none;  ///< none or bvh (then the sphere SoA arrays are in leaf order)
+    bool accel_forced = false;  ///< the host asked for Accel::bvh: renders walk the tree at any size
     detail::Bvh bvh;
     detail::SoaArrays<float> f32;
     detail::SoaArrays<double> f64;

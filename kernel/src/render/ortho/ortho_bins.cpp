@@ -1,4 +1,5 @@
 #include "render/ortho/ortho_bins.hpp"
+#include "render/ortho/ortho_project.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,44 +8,6 @@
 namespace lanecast::detail {
 
 namespace {
-
-// floor and ceil of x clamped to [−1, n]: plain integer conversions and min/max, no branches
-// (the baseline x86-64 build has no roundsd, and libm calls per sphere cost more than the rest
-// of the binning).
-inline int floor_in(double x, int n) noexcept {
-    x = std::min(std::max(x, -1.0), double(n));
-    const int i = int(x);
-    return i - int(double(i) > x);
-}
-inline int ceil_in(double x, int n) noexcept {
-    x = std::min(std::max(x, -1.0), double(n));
-    const int i = int(x);
-    return i + int(double(i) < x);
-}
-
-// The view's terms of the pixel-rectangle solve.
-struct DiskView {
-    double inv_s, u, window, hc, vc;
-    int hres, vres;
-};
-
-// The tiles holding the pixel centres that can hit a sphere: |x − cx| and |y − cy| within r
-// plus a slack that covers the rounding, in T, of the origins (2u|x|), of the centre and of the
-// offsets (2u(|x| + |c|)) and of Δ (a few u·r²) — 32u of the extent is generous. Outside it
-// fx² + fy² > r² in rounded arithmetic too, so Δ < 0 and the unbinned kernel misses. Spheres
-// entirely behind the view plane (`visible` false: fz + r <= epsilon) get no rectangle.
-inline TileRect disk_rect(const DiskView& w, double cx, double cy, double r, bool visible) noexcept {
-    const double reach = r + 32 * w.u * (std::fabs(cx) + std::fabs(cy) + r + w.window);
-    // Pixel c's centre is at s(c − n/2 + 0.5): solve for c, clamp to the image.
-    const int c0 = std::max(ceil_in((cx - reach) * w.inv_s + w.hc, w.hres), 0);
-    const int c1 = std::min(floor_in((cx + reach) * w.inv_s + w.hc, w.hres), w.hres - 1);
-    const int r0 = std::max(ceil_in((cy - reach) * w.inv_s + w.vc, w.vres), 0);
-    const int r1 = std::min(floor_in((cy + reach) * w.inv_s + w.vc, w.vres), w.vres - 1);
-    if (!visible || c0 > c1 || r0 > r1) return TileRect{0, -1, 0, -1, 0, -1};  // behind the plane or outside
-    // c0, c1, r0, r1 >= 0 here: unsigned division is a shift.
-    return TileRect{int(unsigned(c0) / kTileCols), int(unsigned(c1) / kTileCols), int(unsigned(r0) / kTileRows),
-                    int(unsigned(r1) / kTileRows), r0, r1};
-}
 
 template <class Fn>
 void visit(const TileGrid& g, const TileRect& d, Fn&& fn) {

@@ -3,43 +3,21 @@
 // only the spheres whose projection reaches it, front to back, with early exit; unbinned, every
 // sphere in id order. Both equal the general packet path on the same rays bit for bit (same
 // operations). Textbook scenes take the general packet path itself (pinhole_packets.cpp).
-#include "isa/compiled_isas.hpp"
 #include "render/pinhole/pinhole_bins.hpp"
 #include "render/pinhole/pinhole_render.hpp"
+#include "render/render_kernels.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace lanecast::detail {
 
 namespace {
 
-// The scene's ISA was resolved at build (compiled and run by this CPU). Only that ISA's table is
-// filled: the filling code is compiled for its ISA too, so AVX-512's would fault on an AVX2
-// machine. A table not compiled (LANECAST_ISAS) is named only in a discarded branch.
-const PinholeKernels& pinhole_kernels(Isa isa) noexcept {
-    if constexpr (kCompiledAvx512)
-        if (isa == Isa::avx512) {
-            static const PinholeKernels k = pinhole_kernels_avx512();
-            return k;
-        }
-    if constexpr (kCompiledAvx2)
-        if (isa == Isa::avx2) {
-            static const PinholeKernels k = pinhole_kernels_avx2();
-            return k;
-        }
-    if constexpr (kCompiledSse42) {
-        static const PinholeKernels k = pinhole_kernels_sse42();
-        return k;
-    }
-    std::abort();  // unreachable: a resolved ISA is compiled
-}
-
 template <class T>
 PinholeTileFn<T> tile_fn(const Scene::Impl& m, bool binning) noexcept {
-    const PinholeKernels& k = pinhole_kernels(m.isa);
+    const PinholeKernels& k = render_kernels(m.isa).pinhole;
     const int planes = m.soa<T>().view.planes.n > 0 ? 1 : 0;
     if constexpr (sizeof(T) == sizeof(float)) return k.f32[planes][binning ? 1 : 0];
     else return k.f64[planes][binning ? 1 : 0];

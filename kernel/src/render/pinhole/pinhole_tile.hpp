@@ -47,8 +47,4 @@ struct PinholeKernels {
     PinholeTileFn<double> f64[2][2];
 };
 
-PinholeKernels pinhole_kernels_sse42() noexcept;
-PinholeKernels pinhole_kernels_avx2() noexcept;
-PinholeKernels pinhole_kernels_avx512() noexcept;
-
 }  // namespace lanecast::detail
