@@ -21,6 +21,8 @@ add_executable(lanecast_bench
   render_engines.cpp
   render_benchmarks.cpp
   pinhole_benchmarks.cpp
+  view_packets.cpp
+  view_check.cpp
   intersect_workloads.cpp
   intersect_engines.cpp
   intersect_benchmarks.cpp

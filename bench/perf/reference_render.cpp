@@ -19,10 +19,16 @@ scalar_ref::Ray<double> pixel_ray(const ViewPlane& vp, std::size_t index) {
 
 }  // namespace
 
-ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp) {
+std::size_t reference_stride(const ViewPlane& vp, std::size_t objects) {
+    const double tests = double(vp.hres) * double(vp.vres) * double(std::max<std::size_t>(1, objects));
+    return std::size_t(std::max(1.0, std::ceil(tests / kMaxReferenceTests)));
+}
+
+ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp, std::size_t stride) {
     scalar_ref::World<double>& w = *s.world;
     w.vp = to_reference(vp);
-    const auto n = std::ptrdiff_t(vp.hres) * std::ptrdiff_t(vp.vres);
+    const std::size_t pixels = std::size_t(vp.hres) * std::size_t(vp.vres);
+    const auto n = std::ptrdiff_t((pixels + stride - 1) / stride);
     ReferenceFrame f;
     f.pixels.resize(std::size_t(n));
     f.hits.resize(std::size_t(n));
@@ -34,11 +40,11 @@ ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp) {
         one.hres = one.vres = 1;
         one.rgb8.assign(3, 0);
         const auto k = std::size_t(i);
-        const auto ray = pixel_ray(vp, k);
+        const auto ray = pixel_ray(vp, k * stride);
         scalar_ref::ShadeRec<double> sr(w);
         const scalar_ref::RGBColor colour = w.tracer_ptr->trace_ray(ray, sr);
         w.display_pixel(0, 0, colour, one);
-        f.pixels[k] = k;
+        f.pixels[k] = k * stride;
         f.hits[k] = {sr.object_id, sr.t};
         f.rgb[k] = {one.rgb8[0], one.rgb8[1], one.rgb8[2]};
     }

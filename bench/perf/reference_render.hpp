@@ -20,10 +20,20 @@ struct ReferenceFrame {
     std::vector<std::array<std::uint8_t, 3>> rgb;  ///< World::display_pixel's bytes
 };
 
-/// The reference at every pixel (~10 ns per ray–object test, spread over the OpenMP threads:
-/// ~1 min for random-100000 at 400×400 on 2 cores, once per scene and view).
-/// Sets the world's view plane to `vp`.
-[[nodiscard]] ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp);
+/// The reference's budget per render or check, in ray–object tests: it costs ~10 ns per test
+/// (a virtual hit and a division per test), so ~1 s. Larger renders are reduced, larger checks
+/// sampled (reference_stride).
+inline constexpr double kMaxReferenceTests = 1e8;
+
+/// The smallest pixel stride k ≥ 1 with (pixels / k) · objects ≤ kMaxReferenceTests: checking
+/// every k-th pixel of `vp` (index row·hres + column) against the brute-force reference over
+/// `objects` objects then stays within the budget.
+[[nodiscard]] std::size_t reference_stride(const ViewPlane& vp, std::size_t objects);
+
+/// The orthographic reference at pixels 0, stride, 2·stride, … (~10 ns per ray–object test,
+/// spread over the OpenMP threads: every pixel of random-100000 at 400×400 takes ~1 min on
+/// 2 cores, once per scene and view). Sets the world's view plane to `vp`.
+[[nodiscard]] ReferenceFrame reference_frame(const BenchScene& s, const ViewPlane& vp, std::size_t stride = 1);
 
 /// reference_frame(s, vp), computed once per `key` (the case's name) and cached.
 [[nodiscard]] const ReferenceFrame& cached_reference(const std::string& key, const BenchScene& s, const ViewPlane& vp);

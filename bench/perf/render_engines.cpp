@@ -2,6 +2,7 @@
 
 #include "bench_util.hpp"
 #include "embree_engine.hpp"
+#include "frame_timing.hpp"
 #include "reference_render.hpp"
 
 #include <algorithm>
@@ -10,12 +11,6 @@
 namespace lanecast::bench {
 
 namespace {
-
-/// Reference renders larger than this many ray–object tests are reduced: the reference costs
-/// ~10 ns per test (virtual hit, a division per test), so ~1 s per render.
-constexpr double kMaxReferenceTests = 1e8;
-
-double pixels(const ViewPlane& vp) { return double(vp.hres) * double(vp.vres); }
 
 Tolerance tolerance(const BenchScene& s, Precision p) { return kernel_tolerance(p, s.scene.quadratic()); }
 
@@ -32,14 +27,7 @@ void run_frame_engine(benchmark::State& st, const std::string& name, const Rende
         return check_frame(s, vp, cached_reference(rc.key, s, vp), frame, display(frame, vp.gamma), tol);
     });
     if (skip_on_error(st, error)) return;
-    for (auto _ : st) {
-        const bool ok = fill(frame);
-        const Image8 image = display(frame, vp.gamma, ToneMap::max_to_one, threads);
-        benchmark::DoNotOptimize(ok);
-        benchmark::DoNotOptimize(image.rgb.data());
-        benchmark::ClobberMemory();
-    }
-    set_rate_counters(st, pixels(vp));
+    time_frames(st, frame, vp, threads, fill);
 }
 
 }  // namespace
