@@ -23,6 +23,7 @@ add_executable(lanecast_bench
   pinhole_benchmarks.cpp
   view_packets.cpp
   view_check.cpp
+  view_benchmarks.cpp
   intersect_workloads.cpp
   intersect_engines.cpp
   intersect_benchmarks.cpp

@@ -1,5 +1,7 @@
 #include "bench_scenes.hpp"
 
+#include "scale_workload.hpp"
+
 #include <scenefile/builtin_scenes.hpp>
 #include <scenefile/random_scene.hpp>
 
@@ -40,7 +42,11 @@ std::unique_ptr<scalar_ref::World<double>> make_world(const Scene& scene) {
 std::unique_ptr<BenchScene> make_bench_scene(const scenefile::SceneDescription& desc) {
     auto built = scenefile::build_scene(desc);
     if (!built) fail(built.error());
-    auto b = std::unique_ptr<BenchScene>(new BenchScene{desc.name, desc.view, std::move(built).value(), nullptr, nullptr});
+    return make_bench_scene(desc.name, desc.view, std::move(built).value());
+}
+
+std::unique_ptr<BenchScene> make_bench_scene(std::string name, const ViewPlane& view, Scene scene) {
+    auto b = std::unique_ptr<BenchScene>(new BenchScene{std::move(name), view, std::move(scene), nullptr, nullptr});
     b->world = make_world(b->scene);
     return b;
 }
@@ -62,6 +68,17 @@ const BenchScene& random_scene(std::size_t count) {
     static std::map<std::size_t, std::unique_ptr<BenchScene>> cache;
     auto& slot = cache[count];
     if (!slot) slot = make_bench_scene(scenefile::make_random_scene(count, count));
+    return *slot;
+}
+
+const BenchScene& scale_scene(std::size_t n) {
+    static std::map<std::size_t, std::unique_ptr<BenchScene>> cache;
+    auto& slot = cache[n];
+    if (!slot) {
+        auto built = scale_builder(scale_spheres(n), Accel::automatic).build(Precisions::float_only);
+        if (!built) fail("scale scene of " + std::to_string(n) + " spheres: " + built.error());
+        slot = make_bench_scene("random-" + std::to_string(n), ViewPlane{}, std::move(built).value());
+    }
     return *slot;
 }
 

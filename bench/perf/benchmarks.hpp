@@ -19,6 +19,11 @@ void register_render_benchmarks();
 /// through the cameras of pinhole_cameras.hpp; kernel, kernel_image, scalar_ref, embree.
 void register_pinhole_benchmarks();
 
+/// render/random-<n>/<view>/<engine>/float/<W>x<H>: the scale workload's n spheres through the
+/// views of scale_views.hpp, kernel and embree (view_benchmarks.cpp; n = 10^7 only with
+/// LANECAST_BENCH_HUGE=1).
+void register_view_benchmarks();
+
 /// intersect/<workload>/<rays>/<engine>/<precision>, rays = general | coherent, and
 /// nan_lanes/spheres:256/<rays>/kernel/float/nan:<k>.
 void register_intersect_benchmarks();

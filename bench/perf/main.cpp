@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "lanecast_bench: built without Embree 3: no embree rows\n");
     lanecast::bench::register_render_benchmarks();
     lanecast::bench::register_pinhole_benchmarks();
+    lanecast::bench::register_view_benchmarks();
     lanecast::bench::register_intersect_benchmarks();
     lanecast::bench::register_render_sweep();
     lanecast::bench::register_intersect_sweep();
