@@ -3,6 +3,7 @@
 
     input (each optional)                                  writes into --out DIR
     --bench  lanecast_bench.json (render/, sweep/ rows)    render_table.md, performance.svg
+             (its render/random-N/<view>/ rows)            view_time_vs_n.svg
     --scale  scale_bench.json (scale/, occluded/,          scale_table.md, scale.svg
              crossover/, build/ rows)
     --errors error_vs_time.csv (lanecast_error_report)     error_vs_time.svg
@@ -25,6 +26,7 @@ import argparse
 import csv
 import io
 import json
+import math
 import os
 import re
 import sys
@@ -111,21 +113,42 @@ def counter(key):
 TIME_UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
 
-def real_time_ms(path, row):
-    """The row's real time in milliseconds."""
-    unit = row.get("time_unit", "ns")
-    if unit not in TIME_UNIT_MS:
-        raise InputError(f'{path}: benchmark {row["name"]}: unknown time_unit "{unit}"')
-    return number(path, row, "real_time") * TIME_UNIT_MS[unit]
+def time_ms(key):
+    """A value() for medians(): the row's `key` time ("real_time", "cpu_time") in milliseconds."""
+    def value(path, row):
+        unit = row.get("time_unit", "ns")
+        if unit not in TIME_UNIT_MS:
+            raise InputError(f'{path}: benchmark {row["name"]}: unknown time_unit "{unit}"')
+        return number(path, row, key) * TIME_UNIT_MS[unit]
+    return value
 
 
-def read_render_rates(path):
-    """render/ and sweep/ benchmark name → rays/s."""
-    rates = {n: v for n, v in medians(path, read_benchmarks(path), counter("rays/s")).items()
-             if n.startswith(("render/", "sweep/"))}
-    if not rates:
+real_time_ms = time_ms("real_time")
+
+# The views at scale (view_benchmarks.cpp): render/random-N/<view>/<engine>/float/<W>x<H>.
+VIEW_ROW = re.compile(r"render/random-(\d+)/(orthographic|pinhole-outside|pinhole-inside)/(kernel|embree)"
+                      r"/float/(\d+x\d+)$")
+
+
+def read_bench(path):
+    """(render/ and sweep/ benchmark name → rays/s, except the view rows; view_series of the
+    view rows' CPU times: they are one-thread rows, timed by CPU time)."""
+    rows = read_benchmarks(path)
+    rates = {n: v for n, v in medians(path, rows, counter("rays/s")).items()
+             if n.startswith(("render/", "sweep/")) and not VIEW_ROW.match(n)}
+    views = view_series(medians(path, [r for r in rows if VIEW_ROW.match(base_name(r))], time_ms("cpu_time")))
+    if not rates and not views:
         raise InputError(f"{path}: no render/ or sweep/ rows with a rays/s counter (not lanecast_bench output?)")
-    return rates
+    return rates, views
+
+
+def view_series(times):
+    """size ("400x400") → (view, engine) → sorted [(spheres, ms per frame)] of the view rows."""
+    series = defaultdict(lambda: defaultdict(list))
+    for name, ms in times.items():
+        n, view, engine, size = VIEW_ROW.match(name).groups()
+        series[size][(view, engine)].append((int(n), ms))
+    return {size: {k: sorted(p) for k, p in lines.items()} for size, lines in series.items()}
 
 
 def read_scale(path):
@@ -405,6 +428,41 @@ SCALE_TITLES = {"scale/pinhole/packet": "nearest hit: pinhole camera rays, 8-ray
                 "occluded/stream": "shadow rays (occlusion), one at a time"}
 
 
+VIEW_COLOURS = {"orthographic": "#2ca02c", "pinhole-outside": "#d62728", "pinhole-inside": "#9467bd"}
+VIEW_ENGINES = {"kernel": dict(name="lanecast", marker="o", linestyle="-"),
+                "embree": dict(name="Embree 3", marker="D", linestyle="--")}
+MS_PER_FRAME = "ms per frame (log scale)"
+
+
+def view_style(view, engine):
+    """Colour by view, marker and line style by engine."""
+    look = {k: v for k, v in VIEW_ENGINES[engine].items() if k != "name"}
+    return dict(label=f"{view}, {VIEW_ENGINES[engine]['name']}", color=VIEW_COLOURS[view], **look)
+
+
+def view_figure(series):
+    """view_time_vs_n.svg: time per frame against spheres, one axes per frame size (fewest
+    pixels first), one line per view and engine."""
+    sizes = sorted(series, key=lambda size: math.prod(map(int, size.split("x"))))
+    fig, axes = plt.subplots(1, len(sizes), figsize=(5 * len(sizes), 4.7), sharex=True, squeeze=False)
+    styles = {}
+    for ax, size in zip(axes.flat, sizes):
+        for view in VIEW_COLOURS:
+            for engine in VIEW_ENGINES:
+                points = series[size].get((view, engine))
+                if points:
+                    styles[(view, engine)] = view_style(view, engine)
+                    ax.plot(*zip(*points), markersize=5, linewidth=1.4, **styles[(view, engine)])
+        log_axes(ax, "spheres N (log scale)", MS_PER_FRAME, size.replace("x", "×"))
+    fig.suptitle("Views at scale: time per frame against sphere count (one thread, float, median CPU time)",
+                 fontsize=11, y=0.985)
+    fig.subplots_adjust(left=0.08, right=0.97, top=1 - 1.35 / fig.get_figheight(), bottom=0.55 / fig.get_figheight(),
+                        wspace=0.22)
+    keys = [k for k in ((v, e) for v in VIEW_COLOURS for e in VIEW_ENGINES) if k in styles]
+    legend_on_top(fig, keys, styles, ncol=3, top=1 - 0.35 / fig.get_figheight())
+    return fig
+
+
 def scale_figure(ns):
     """scale.svg: ns per ray against spheres, one axes per workload, one line per engine."""
     series = scale_series(ns)
@@ -517,7 +575,7 @@ def error_legend(fig, rows, variants):
 def outputs(args):
     """Every output file name → its bytes. All inputs are read first, so that bad input fails
     before any drawing."""
-    rates = read_render_rates(args.bench) if args.bench else None
+    rates, views = read_bench(args.bench) if args.bench else ({}, {})
     scale = read_scale(args.scale) if args.scale else None
     errors = read_errors(args.errors) if args.errors else None
     out = {}
@@ -527,6 +585,8 @@ def outputs(args):
     if scale:
         out["scale_table.md"] = scale_table(*scale).encode()
         out["scale.svg"] = svg_bytes(scale_figure(scale[0]))
+    if views:
+        out["view_time_vs_n.svg"] = svg_bytes(view_figure(views))
     if errors:
         out["error_vs_time.svg"] = svg_bytes(error_figure(errors))
     return out
@@ -547,7 +607,8 @@ def write_atomic(path, data):
 
 def parse_args(argv):
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
-    p.add_argument("--bench", metavar="JSON", help="lanecast_bench JSON: render_table.md, performance.svg")
+    p.add_argument("--bench", metavar="JSON",
+                   help="lanecast_bench JSON: render_table.md, performance.svg, view_time_vs_n.svg")
     p.add_argument("--scale", metavar="JSON", help="scale benchmark JSON: scale_table.md, scale.svg")
     p.add_argument("--errors", metavar="CSV", help="lanecast_error_report's error_vs_time.csv: error_vs_time.svg")
     p.add_argument("--out", metavar="DIR", required=True, help="existing directory for the outputs")

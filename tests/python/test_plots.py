@@ -1,6 +1,8 @@
 """bench/plots.py on the committed results (bench/results): every table and figure is written,
 the tables are the committed ones, the SVGs are XML with their axis titles and are the same
-bytes on a rerun, and bad input is one line on stderr, exit status 2 and no file written."""
+bytes on a rerun, the views-at-scale rows draw view_time_vs_n.svg and only that, and bad input
+is one line on stderr, exit status 2 and no file written."""
+import json
 import pathlib
 import subprocess
 import sys
@@ -66,6 +68,45 @@ def test_rerun_gives_the_same_bytes(generated, tmp_path):
     assert done.returncode == 0, done.stderr
     for name in AXIS_TITLES:
         assert (tmp_path / name).read_bytes() == (generated / name).read_bytes(), name
+
+
+def view_rows():
+    """Rows as view_benchmarks.cpp names them: every n, view and engine at two sizes."""
+    rows = []
+    for n in (100000, 1000000):
+        for view in ("orthographic", "pinhole-outside", "pinhole-inside"):
+            for engine, ms in (("kernel", 1e-5 * n), ("embree", 3e-5 * n)):
+                for size in ("400x400", "1920x1080"):
+                    name = f"render/random-{n}/{view}/{engine}/float/{size}/min_time:0.100"
+                    rows.append({"name": name, "run_name": name, "run_type": "iteration", "iterations": 5,
+                                 "real_time": ms, "cpu_time": ms, "time_unit": "ms", "rays/s": 1.6e5 / ms})
+    return rows
+
+
+def test_view_rows_draw_view_time_vs_n_and_stay_out_of_the_render_table(tmp_path):
+    doc = json.loads((RESULTS / "lanecast_bench.json").read_text(encoding="utf-8"))
+    doc["benchmarks"] += view_rows()
+    bench = tmp_path / "with_views.json"
+    bench.write_text(json.dumps(doc), encoding="utf-8")
+    out = tmp_path / "out"
+    out.mkdir()
+    done = run(out, "--bench", bench)
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["performance.svg", "render_table.md", "view_time_vs_n.svg"]
+    table = (out / "render_table.md").read_text(encoding="utf-8")
+    assert table == (RESULTS / "render_table.md").read_text(encoding="utf-8")
+    text = {t.strip() for t in ET.parse(out / "view_time_vs_n.svg").getroot().itertext() if t.strip()}
+    for title in ["ms per frame (log scale)", "spheres N (log scale)", "400×400", "1920×1080",
+                  "pinhole-inside, Embree 3", "orthographic, lanecast"]:
+        assert title in text, f"view_time_vs_n.svg has no text {title!r}"
+
+
+def test_only_view_rows_write_only_view_time_vs_n(tmp_path):
+    bench = tmp_path / "views.json"
+    bench.write_text(json.dumps({"benchmarks": view_rows()}), encoding="utf-8")
+    done = run(tmp_path / ".", "--bench", bench)
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["view_time_vs_n.svg", "views.json"]
 
 
 def without_column(path, column, tmp_path):
