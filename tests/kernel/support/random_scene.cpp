@@ -72,10 +72,6 @@ int random_sphere(Rng& rng, const lanecast::Scene& scene) {
     }
 }
 
-Vec3 scaled(const Vec3& v, double s) { return {v.x * s, v.y * s, v.z * s}; }
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 unit(const Vec3& v) { return scaled(v, 1 / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z)); }
-
 }  // namespace
 
 lanecast::Ray<double> random_ray(Rng& rng, const lanecast::Scene& scene) {
@@ -87,13 +83,13 @@ lanecast::Ray<double> random_ray(Rng& rng, const lanecast::Scene& scene) {
         if (u < 0.40) {  // aimed at a point near the sphere: hits and near misses
             const Vec3 target = axpy(s.center, s.radius * rng.uniform(0, 1.2), rng.unit_vector());
             if (std::fabs(target.x - o.x) + std::fabs(target.y - o.y) + std::fabs(target.z - o.z) > 1e-3)
-                d = unit(minus(target, o));
+                d = normalized(minus(target, o));
         } else if (u < 0.55) {  // from inside: the far side (Figure 3.8, ray 3)
             o = axpy(s.center, s.radius * rng.uniform(0, 0.98), rng.unit_vector());
         } else {  // the sphere lies behind the origin: roots t < 0 only (Figure 3.8, ray 1)
             const Vec3 away = rng.unit_vector();
             o = axpy(s.center, s.radius * rng.uniform(1.05, 4), away);
-            d = unit(axpy(away, 0.3, rng.unit_vector()));
+            d = normalized(axpy(away, 0.3, rng.unit_vector()));
             if (d.x * away.x + d.y * away.y + d.z * away.z < 0) d = scaled(d, -1);
         }
     }

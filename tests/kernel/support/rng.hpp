@@ -48,5 +48,17 @@ private:
 [[nodiscard]] inline lanecast::Vec3 axpy(const lanecast::Vec3& a, double s, const lanecast::Vec3& b) {
     return {a.x + s * b.x, a.y + s * b.y, a.z + s * b.z};
 }
+/// s·v.
+[[nodiscard]] inline lanecast::Vec3 scaled(const lanecast::Vec3& v, double s) { return {v.x * s, v.y * s, v.z * s}; }
+/// a − b.
+[[nodiscard]] inline lanecast::Vec3 minus(const lanecast::Vec3& a, const lanecast::Vec3& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+[[nodiscard]] inline double dot(const lanecast::Vec3& a, const lanecast::Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[nodiscard]] inline lanecast::Vec3 cross(const lanecast::Vec3& a, const lanecast::Vec3& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+/// v / |v| (v not zero).
+[[nodiscard]] inline lanecast::Vec3 normalized(const lanecast::Vec3& v) { return scaled(v, 1 / std::sqrt(dot(v, v))); }
 
 }  // namespace lctest
