@@ -6,8 +6,11 @@
 
 #include <xsimd/xsimd.hpp>
 
+#include <immintrin.h>
+
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -32,13 +35,22 @@ struct Simd {
     /// The lane value of "no object" (object_id.hpp): below every id.
     static B no_id() noexcept { return B(encode_id<T>(-1)); }
 
-    /// Lane l of `m` as bit l.
+    /// Lane l of `m` as bit l (xsimd 8.1 has no mask(): one instruction per ISA here).
     static unsigned bits(M m) noexcept {
-        alignas(64) T v[W];
-        xsimd::select(m, B(T(1)), B(T(0))).store_aligned(v);
-        unsigned out = 0;
-        for (int l = 0; l < W; ++l) out |= (v[l] != T(0) ? 1u : 0u) << l;
-        return out;
+        constexpr bool f32 = sizeof(T) == sizeof(float);
+        if constexpr (std::is_same_v<Arch, xsimd::avx512bw>) {
+            return unsigned(typename M::register_type(m));
+        } else if constexpr (std::is_same_v<Arch, xsimd::avx2>) {
+            if constexpr (f32) return unsigned(_mm256_movemask_ps(m)); else return unsigned(_mm256_movemask_pd(m));
+        } else if constexpr (std::is_same_v<Arch, xsimd::sse4_2>) {
+            if constexpr (f32) return unsigned(_mm_movemask_ps(m)); else return unsigned(_mm_movemask_pd(m));
+        } else {
+            alignas(64) T v[W];
+            xsimd::select(m, B(T(1)), B(T(0))).store_aligned(v);
+            unsigned out = 0;
+            for (int l = 0; l < W; ++l) out |= (v[l] != T(0) ? 1u : 0u) << l;
+            return out;
+        }
     }
 
     /// Lanes [0, W) of `mask` starting at bit `first` as a vector mask.

@@ -9,6 +9,10 @@
 #include "render/cull/node_project.hpp"
 #include "render/pinhole/pinhole_kernel.hpp"
 
+#include <immintrin.h>
+
+#include <type_traits>
+
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
@@ -36,6 +40,9 @@ struct CullRegion {
     unsigned bits[K][TV];
     T far_v[K][TV];  ///< per vector its farthest t
     T far[K];        ///< per tile the farthest of its vectors
+    /// Per vector where its rays run: pinhole, the inward unit normals of the 4 planes through
+    /// the eye that bound them; orthographic, the origins' x0, x1, y0, y1.
+    T shape[K][TV][12];
     int tx0, ty0, nx, ny;  ///< the first tile (frame tiles), and the tiles across and up
 
     /// The farthest bound over tiles [x0, x1] × [y0, y1] (region tiles).
@@ -47,11 +54,16 @@ struct CullRegion {
     }
     /// Renews vector j's bound (after its t changed); update_far then renews the tile's.
     void update_vector(int k, int j) noexcept {
-        alignas(64) T lanes[W];  // xsimd 8.1 has no horizontal max
-        t[k][j].store_aligned(lanes);
-        T top = lanes[0];
-        for (int l = 1; l < W; ++l) top = std::max(top, lanes[l]);
-        far_v[k][j] = top;
+        if constexpr (std::is_same_v<Arch, xsimd::avx512bw>) {  // xsimd 8.1 has no horizontal max
+            if constexpr (sizeof(T) == sizeof(float)) far_v[k][j] = _mm512_reduce_max_ps(t[k][j]);
+            else far_v[k][j] = _mm512_reduce_max_pd(t[k][j]);
+        } else {
+            alignas(64) T lanes[W];
+            t[k][j].store_aligned(lanes);
+            T top = lanes[0];
+            for (int l = 1; l < W; ++l) top = std::max(top, lanes[l]);
+            far_v[k][j] = top;
+        }
     }
     void update_far(int k) noexcept {
         T top = far_v[k][0];
@@ -63,13 +75,41 @@ struct CullRegion {
     [[nodiscard]] int col_of(int k, int j) const noexcept { return (tx0 + k % kCullRegionTiles) * kCullTileCols + (j % NSUB) * BW; }
 };
 
-/// A leaf's spheres as the tile solve reads them: pinhole f = e − c and c = |f|² − r² (the
-/// pinhole kernel's per-view terms), orthographic cx, cy and fz = zw − cz (f0, f1, f2; c unused),
-/// and a lower bound of its roots.
+/// A leaf's spheres as the tiles read them, padded to whole vectors: pinhole f = e − c and
+/// c = |f|² − r² (the pinhole kernel's per-view terms), orthographic cx, cy and fz = zw − cz
+/// (f0, f1, f2; c unused); r², id; `reach`, the distance from a ray within which the solve can
+/// accept it (pinhole: from the centre to the ray's line; orthographic: from the centre's x or y
+/// to the ray's), and `lower`, below every root.
 template <class T>
 struct LeafSpheres {
-    T f0[32], f1[32], f2[32], c[32], r2[32], id[32], lower[32];
+    alignas(64) T f0[32], f1[32], f2[32], c[32], r[32], r2[32], id[32], reach[32], lower[32];
+    unsigned valid;  ///< which entries are spheres (r² > 0: the padding sphere never is)
 };
+
+/// Where the rays of the BW × BH pixels from row r, column c run (CullRegion::shape). Pinhole:
+/// the pixels' view-plane rectangle widened by half a pixel, whose edges through the eye bound
+/// the rays as pinhole_ray rounds them (culls() admits only views whose half pixel subtends more
+/// than 2^-16: far beyond the rays' few-u error in angle). Orthographic: the origins themselves.
+template <class T, bool Pinhole>
+void vector_shape(const CullView<T>& v, int r, int c, int bw, int bh, T* out) noexcept {
+    if constexpr (Pinhole) {
+        const PinholeBasis<T>& b = v.basis;
+        const double d = v.cam.distance;
+        const double x0 = b.scale * ((c - 0.5) - b.hc), x1 = b.scale * ((c + bw - 0.5) - b.hc);
+        const double y0 = b.scale * ((r - 0.5) - b.vc), y1 = b.scale * ((r + bh - 0.5) - b.vc);
+        const Vec3 &u = v.frame.u, &vv = v.frame.v, &w = v.frame.w;
+        const double n[4][3] = {{d * u.x + x0 * w.x, d * u.y + x0 * w.y, d * u.z + x0 * w.z},
+                                {-d * u.x - x1 * w.x, -d * u.y - x1 * w.y, -d * u.z - x1 * w.z},
+                                {d * vv.x + y0 * w.x, d * vv.y + y0 * w.y, d * vv.z + y0 * w.z},
+                                {-d * vv.x - y1 * w.x, -d * vv.y - y1 * w.y, -d * vv.z - y1 * w.z}};
+        for (int p = 0; p < 4; ++p) {
+            const double len = std::sqrt(n[p][0] * n[p][0] + n[p][1] * n[p][1] + n[p][2] * n[p][2]);
+            for (int a = 0; a < 3; ++a) out[3 * p + a] = T(n[p][a] / len);
+        }
+    } else {
+        out[0] = v.xs[c], out[1] = v.xs[c + bw - 1], out[2] = v.ys[r], out[3] = v.ys[r + bh - 1];
+    }
+}
 
 /// The rays of tile k's vectors (lane l of vector j: pixel row row_of + l / BW, column col_of +
 /// l % BW), exactly as the binned tile kernels make them, and the planes' hits.
@@ -107,6 +147,7 @@ void setup_tile(const CullView<T>& v, CullRegion<T, Arch>& g, int k) noexcept {
             g.ray[k][j] = VectorRays<T, Arch>{{x, y, B(v.zw)}, B(T(1)), B(T(1)), B(T(1)), active};
         }
         g.bits[k][j] = bits;
+        vector_shape<T, Pinhole>(v, r, cb, R::BW, R::BH, g.shape[k][j]);
         // Lanes that are not pixels start at −inf: they never commit and never hold up the bound.
         g.t[k][j] = xsimd::select(active, S::inf(), -S::inf()), g.id[k][j] = S::no_id();
         if constexpr (Planes) {  // first: a plane bounds every pixel behind it from the start
@@ -119,22 +160,54 @@ void setup_tile(const CullView<T>& v, CullRegion<T, Arch>& g, int k) noexcept {
     g.update_far(k);
 }
 
-/// Solves, for each vector j of tile k, the leaf spheres `mask[j]` (those whose pixels reach its
-/// rows and whose bound is not beyond its own), then renews the bounds.
+/// The leaf spheres that may hit some ray of vector j of tile k with a root not beyond the
+/// vector's bound, as bits: one vector test per W spheres (pinhole: the sphere, widened by its
+/// reach and by the test's own rounding, meets all four planes' half-spaces; orthographic: its
+/// centre lies within reach of the origins' rectangle).
 template <class T, class Arch, bool Pinhole>
-void solve_tile(const CullView<T>& v, const LeafSpheres<T>& ls, const unsigned* mask, CullRegion<T, Arch>& g, int k) noexcept {
+unsigned leaf_mask(const LeafSpheres<T>& ls, int count, const CullRegion<T, Arch>& g, int k, int j) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    const T* sh = g.shape[k][j];
+    const B far(g.far_v[k][j]);
+    unsigned out = 0;
+    for (int s0 = 0; s0 < count; s0 += S::W) {
+        const B f0 = B::load_aligned(ls.f0 + s0), f1 = B::load_aligned(ls.f1 + s0), f2 = B::load_aligned(ls.f2 + s0);
+        const B reach = B::load_aligned(ls.reach + s0);
+        auto ok = B::load_aligned(ls.lower + s0) <= far;
+        if constexpr (Pinhole) {
+            for (int p = 0; p < 4; ++p) ok = ok & (((B(sh[3 * p]) * f0 + B(sh[3 * p + 1]) * f1) + B(sh[3 * p + 2]) * f2) <= reach);
+        } else {
+            ok = ok & (f0 - reach <= B(sh[1])) & (f0 + reach >= B(sh[0])) & (f1 - reach <= B(sh[3])) & (f1 + reach >= B(sh[2]));
+        }
+        out |= S::bits(ok) << s0;
+    }
+    return out & ls.valid;
+}
+
+/// Solves, for each vector of tile k, the leaf spheres leaf_mask gives it, nearest root first
+/// by no order at all (commit keeps the nearest t and, on a tie, the lower id), then renews the
+/// bounds. Returns the spheres solved for some vector.
+template <class T, class Arch, bool Pinhole>
+unsigned solve_tile(const CullView<T>& v, const LeafSpheres<T>& ls, int count, CullRegion<T, Arch>& g, int k) noexcept {
     using R = CullRegion<T, Arch>;
     using S = Simd<T, Arch>;
     using B = typename S::B;
     using M = typename S::M;
     const B eps(v.epsilon);
+    unsigned any = 0;
+    bool changed = false;
     for (int j = 0; j < R::TV; ++j) {
-        if (mask[j] == 0) continue;
+        if (g.bits[k][j] == 0) continue;
+        const unsigned mask = leaf_mask<T, Arch, Pinhole>(ls, count, g, k, j);
+        if (mask == 0) continue;
+        any |= mask;
         const VectorRays<T, Arch>& vr = g.ray[k][j];
         const RayLanes<T, Arch> ray{{B(v.basis.ex), B(v.basis.ey), B(v.basis.ez)}, vr.d, vr.a, vr.inv_a, vr.sqrt_a,
                                     vr.valid, eps, S::inf(), B(T(1)), false};
         B best_t = g.t[k][j], best_id = g.id[k][j];
-        for (const int s : set_bits(mask[j])) {
+        bool hit = false;
+        for (const int s : set_bits(mask)) {
             if (xsimd::all(best_t < B(ls.lower[s]))) continue;  // an earlier sphere of the leaf hid it
             M ok = vr.valid;
             B t;
@@ -145,11 +218,15 @@ void solve_tile(const CullView<T>& v, const LeafSpheres<T>& ls, const unsigned* 
             }
             if (xsimd::none(ok)) continue;
             S::template commit<true>(ok, t, B(ls.id[s]), best_t, best_id);
+            hit = true;
         }
+        if (!hit) continue;
         g.t[k][j] = best_t, g.id[k][j] = best_id;
         g.update_vector(k, j);
+        changed = true;
     }
-    g.update_far(k);
+    if (changed) g.update_far(k);
+    return any;
 }
 
 }  // namespace

@@ -35,73 +35,71 @@ struct CullEntry {
     TileSpan span;
 };
 
-/// Up to 8 spheres from `first` as boxes (c ± r, rounded to float; the projection's pad covers
-/// that rounding), projected as a node's children are.
-template <class T, bool Pinhole>
-void project_spheres(const CullView<T>& v, std::size_t first, int count, ChildRects& out) noexcept {
-    BvhNode boxes;
-    for (int c = 0; c < kBvhWidth; ++c) {
-        const std::size_t k = first + std::size_t(c);
-        const bool real = c < count && v.r2[k] > T(0);  // the padding sphere (r² = −inf) is never hit
-        for (int a = 0; a < 3; ++a) {
-            const T centre = a == 0 ? v.cx[k] : a == 1 ? v.cy[k] : v.cz[k];
-            boxes.box[a][c] = real ? float(centre - v.r[k]) : std::numeric_limits<float>::infinity();
-            boxes.box[a + 3][c] = real ? float(centre + v.r[k]) : -std::numeric_limits<float>::infinity();
+/// Leaf spheres [first, first + count) as the tiles read them (LeafSpheres), `reach` and
+/// `lower` computed W at a time: pinhole, reach = r + 40u(|f| + r) + 4u(|fx| + |fy| + |fz|)
+/// (sphere_pixels' widening of r, plus the plane test's own rounding) and lower = root_floor's
+/// bound with 24u margins (its 16u, plus evaluating it in T); orthographic, reach = disk_pixels'
+/// r + 32u(extent), as 40u here for the rounding of the test, and lower = fz − r (the tile
+/// kernel's bound: √Δ ≤ r in rounded arithmetic too).
+template <class T, class Arch, bool Pinhole>
+void leaf_spheres(const CullView<T>& v, std::uint32_t first, int count, LeafSpheres<T>& ls) noexcept {
+    using S = Simd<T, Arch>;
+    using B = typename S::B;
+    ls.valid = 0;
+    const int padded = (count + S::W - 1) / S::W * S::W;
+    for (int s = 0; s < padded; ++s) {
+        const std::size_t k = first + std::size_t(s);
+        const bool real = s < count && v.r2[k] > T(0);  // the padding sphere (r² = −inf) is never hit
+        if (!real) {
+            ls.f0[s] = ls.f1[s] = ls.f2[s] = ls.c[s] = ls.r[s] = ls.r2[s] = ls.id[s] = T(0);
+            continue;
+        }
+        ls.valid |= 1u << s;
+        if constexpr (Pinhole) {
+            const T fx = v.basis.ex - v.cx[k], fy = v.basis.ey - v.cy[k], fz = v.basis.ez - v.cz[k];
+            ls.f0[s] = fx, ls.f1[s] = fy, ls.f2[s] = fz, ls.c[s] = (fx * fx + fy * fy + fz * fz) - v.r2[k];
+        } else {
+            ls.f0[s] = v.cx[k], ls.f1[s] = v.cy[k], ls.f2[s] = v.zw - v.cz[k], ls.c[s] = T(0);
+        }
+        ls.r[s] = v.r[k], ls.r2[s] = v.r2[k], ls.id[s] = v.id[k];
+    }
+    const B u(std::numeric_limits<T>::epsilon());
+    for (int s0 = 0; s0 < padded; s0 += S::W) {
+        const B f0 = B::load_aligned(ls.f0 + s0), f1 = B::load_aligned(ls.f1 + s0), f2 = B::load_aligned(ls.f2 + s0);
+        const B r = B::load_aligned(ls.r + s0);
+        if constexpr (Pinhole) {
+            const B len = xsimd::sqrt((f0 * f0 + f1 * f1) + f2 * f2);
+            const B reach = r + B(T(40)) * u * (len + r) + B(T(4)) * u * ((xsimd::abs(f0) + xsimd::abs(f1)) + xsimd::abs(f2));
+            const B low = ((len - r) - B(T(24)) * u * (len + r)) * (B(T(1)) - B(T(24)) * u);
+            reach.store_aligned(ls.reach + s0);
+            xsimd::select(low < B(T(0)), -S::inf(), low).store_aligned(ls.lower + s0);
+        } else {
+            const B reach = r + B(T(40)) * u * (((xsimd::abs(f0) + xsimd::abs(f1)) + r) + B(T(v.disk.window)));
+            reach.store_aligned(ls.reach + s0);
+            (f2 - r).store_aligned(ls.lower + s0);
         }
     }
-    if constexpr (Pinhole) project_pinhole(boxes, v.box, v.hres, v.vres, out);
-    else project_ortho(boxes, v.box, v.hres, v.vres, out);
 }
 
-/// Leaf spheres [first, first + count): their solve terms, pixels and root bounds, and per
-/// region tile the mask of those that reach it with a bound not beyond the tile's; then every
-/// tile with a mask solves them.
+/// Leaf spheres [first, first + count) against each tile of `span` whose bound they do not lie
+/// beyond: the tile's vectors test and solve them (solve_tile).
 template <class T, class Arch, bool Pinhole>
-void visit_leaf(const CullView<T>& v, CullRegion<T, Arch>& g, std::uint32_t first, int count, CullCounters& n) noexcept {
-    using R = CullRegion<T, Arch>;
+void visit_leaf(const CullView<T>& v, CullRegion<T, Arch>& g, std::uint32_t first, int count, TileSpan span,
+                CullCounters& n) noexcept {
     LeafSpheres<T> ls;
-    unsigned mask[R::K][R::TV];
-    std::uint64_t touched = 0;
-    for (int s0 = 0; s0 < count; s0 += kBvhWidth) {
-        ChildRects cr;
-        project_spheres<T, Pinhole>(v, first + std::size_t(s0), count - s0, cr);
-        for (const int c : set_bits(cr.valid)) {
-            const int s = s0 + c;
-            const std::size_t k = first + std::size_t(s);
-            if constexpr (Pinhole) {
-                const T fx = v.basis.ex - v.cx[k], fy = v.basis.ey - v.cy[k], fz = v.basis.ez - v.cz[k];
-                ls.f0[s] = fx, ls.f1[s] = fy, ls.f2[s] = fz, ls.c[s] = (fx * fx + fy * fy + fz * fz) - v.r2[k];
-            } else {
-                ls.f0[s] = v.cx[k], ls.f1[s] = v.cy[k], ls.f2[s] = v.zw - v.cz[k];
-            }
-            ls.r2[s] = v.r2[k], ls.id[s] = v.id[k], ls.lower[s] = T(cr.near[c]);
-            const TileSpan sp = span_of(g, cr.c0[c], cr.c1[c], cr.r0[c], cr.r1[c]);
-            for (int y = sp.y0; y <= sp.y1; ++y)
-                for (int x = sp.x0; x <= sp.x1; ++x) {
-                    const int t = y * kCullRegionTiles + x;
-                    if (!(ls.lower[s] <= g.far[t])) continue;
-                    if ((touched >> t & 1u) == 0) {
-                        touched |= std::uint64_t(1) << t;
-                        for (int j = 0; j < R::TV; ++j) mask[t][j] = 0;
-                    }
-                    for (int j = 0; j < R::TV; ++j) {
-                        const int row = g.row_of(t, j);
-                        const bool reach = row + R::BH - 1 >= cr.r0[c] && row <= cr.r1[c] && ls.lower[s] <= g.far_v[t][j];
-                        mask[t][j] |= unsigned(reach) << s;
-                    }
-                }
+    leaf_spheres<T, Arch, Pinhole>(v, first, count, ls);
+    T nearest = std::numeric_limits<T>::infinity();
+    for (const int s : set_bits(ls.valid)) nearest = std::min(nearest, ls.lower[s]);
+    for (int y = span.y0; y <= span.y1; ++y)
+        for (int x = span.x0; x <= span.x1; ++x) {
+            const int t = y * kCullRegionTiles + x;
+            if (!(nearest <= g.far[t])) continue;
+            const unsigned solved = solve_tile<T, Arch, Pinhole>(v, ls, count, g, t);
+            n.sphere_tiles += unsigned(std::popcount(solved));
+            if (v.tested != nullptr)
+                for (const int s : set_bits(solved))
+                    std::atomic_ref<std::uint8_t>(v.tested[first + unsigned(s)]).store(1, std::memory_order_relaxed);
         }
-    }
-    for (std::uint64_t left = touched; left != 0; left &= left - 1) {
-        const int t = std::countr_zero(left);
-        unsigned any = 0;
-        for (int j = 0; j < R::TV; ++j) any |= mask[t][j];
-        n.sphere_tiles += unsigned(std::popcount(any));
-        if (v.tested != nullptr)
-            for (const int s : set_bits(any))
-                std::atomic_ref<std::uint8_t>(v.tested[first + unsigned(s)]).store(1, std::memory_order_relaxed);
-        solve_tile<T, Arch, Pinhole>(v, ls, mask[t], g, t);
-    }
 }
 
 /// The walk: children near to far (BvhStack), a child kept only if its nearest possible root is
@@ -116,7 +114,7 @@ void walk(const CullView<T>& v, CullRegion<T, Arch>& g, CullCounters& n) noexcep
         if (T(e.t) > g.far_over(e.span.x0, e.span.x1, e.span.y0, e.span.y1)) continue;
         if (e.count > 0) {
             ++n.leaves;
-            visit_leaf<T, Arch, Pinhole>(v, g, e.first, e.count, n);
+            visit_leaf<T, Arch, Pinhole>(v, g, e.first, e.count, e.span, n);
             continue;
         }
         ++n.nodes;

@@ -91,7 +91,7 @@ inline void project_pinhole(const BvhNode& n, const BoxProjection& p, int hres, 
             const float x = k & 1 ? hi[0][c] : lo[0][c], y = k & 2 ? hi[1][c] : lo[1][c], z = k & 4 ? hi[2][c] : lo[2][c];
             const float pu = (p.u[0] * x + p.u[1] * y) + p.u[2] * z, pv = (p.v[0] * x + p.v[1] * y) + p.v[2] * z;
             const float depth = -((p.w[0] * x + p.w[1] * y) + p.w[2] * z);
-            const float su = pu / depth, sv = pv / depth;
+            const float inv = 1 / depth, su = pu * inv, sv = pv * inv;  // one divide: ray_slack covers its rounding
             z0[c] = std::min(z0[c], depth), z1[c] = std::max(z1[c], depth);
             pu0[c] = std::min(pu0[c], pu), pu1[c] = std::max(pu1[c], pu), pv0[c] = std::min(pv0[c], pv), pv1[c] = std::max(pv1[c], pv);
             su0[c] = std::min(su0[c], su), su1[c] = std::max(su1[c], su);
