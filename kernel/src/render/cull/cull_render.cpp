@@ -60,8 +60,11 @@ bool culls(const Scene::Impl& m, const ViewPlane& vp, const Camera& camera) noex
     if (pinhole) {
         // Slopes below 2^10 keep the projection's margins small; d within 2^±60 keeps |D|² a
         // normal number, so no pinhole ray is ever rescaled (the tiles keep no scale).
+        // A half pixel must subtend more than 2^-16 everywhere, far beyond the rays' few-u error
+        // in angle (the margin of the tiles' frustum planes, cull_kernel.hpp).
         const double d = camera.pinhole.distance, slope = widest_slope(vp, camera.pinhole);
-        if (!(slope < 0x1p10 && d > 0x1p-60 && d * (1 + slope) < 0x1p60)) return false;
+        const double half_pixel = 0.5 * vp.pixel_size / camera.pinhole.zoom / d / (1 + slope * slope);
+        if (!(slope < 0x1p10 && d > 0x1p-60 && d * (1 + slope) < 0x1p60 && half_pixel > 0x1p-16)) return false;
     }
     if (m.accel_forced) return true;
     // The measured crossovers against per-view binning (docs/performance.md, "Views at scale").

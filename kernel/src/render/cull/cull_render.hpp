@@ -17,7 +17,7 @@ inline constexpr std::size_t kCullInsideFrom = 1000000;
 
 /// Whether the culled pass renders this view: a BVH (forced, or automatic and past the
 /// crossover), the stable formulation, and for the pinhole camera view-plane slopes below 2^10
-/// (wider fields of view bin instead).
+/// and a half pixel wider than 2^-16 radians (other views bin instead).
 [[nodiscard]] bool culls(const Scene::Impl& scene, const ViewPlane& vp, const Camera& camera) noexcept;
 
 /// Precondition: culls(scene, vp, opt.camera), the view and camera are valid, T is supported.
