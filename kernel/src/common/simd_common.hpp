@@ -55,6 +55,9 @@ struct Simd {
 
     /// Lanes [0, W) of `mask` starting at bit `first` as a vector mask.
     static M lanes(unsigned mask, int first) noexcept {
+        if constexpr (std::is_same_v<Arch, xsimd::avx512bw>)
+            return M(typename M::register_type((mask >> first) & ((1u << W) - 1u)));
+        if ((mask >> first & ((1u << W) - 1u)) == (1u << W) - 1u) return B(T(0)) == B(T(0));
         alignas(64) T bits[W];
         for (int l = 0; l < W; ++l) bits[l] = T(((mask >> (first + l)) & 1u) ? 1 : 0);
         return B::load_aligned(bits) != B(T(0));

@@ -40,9 +40,11 @@ struct CullRegion {
     unsigned bits[K][TV];
     T far_v[K][TV];  ///< per vector its farthest t
     T far[K];        ///< per tile the farthest of its vectors
-    /// Per vector where its rays run: pinhole, the inward unit normals of the 4 planes through
-    /// the eye that bound them; orthographic, the origins' x0, x1, y0, y1.
-    T shape[K][TV][12];
+    /// Where the rays of each column group (BW columns) and row group (BH rows) of the region
+    /// run: pinhole, the inward unit normals of the two planes through the eye that bound them
+    /// (left, right; bottom, top); orthographic, the origins' x0, x1 (y0, y1).
+    static constexpr int kCols = kCullRegionTiles * kCullTileCols / BW, kRows = kCullRegionTiles * kCullTileRows / BH;
+    T col_shape[kCols][6], row_shape[kRows][6];
     int tx0, ty0, nx, ny;  ///< the first tile (frame tiles), and the tiles across and up
 
     /// The farthest bound over tiles [x0, x1] × [y0, y1] (region tiles).
@@ -86,28 +88,27 @@ struct LeafSpheres {
     unsigned valid;  ///< which entries are spheres (r² > 0: the padding sphere never is)
 };
 
-/// Where the rays of the BW × BH pixels from row r, column c run (CullRegion::shape). Pinhole:
-/// the pixels' view-plane rectangle widened by half a pixel, whose edges through the eye bound
-/// the rays as pinhole_ray rounds them (culls() admits only views whose half pixel subtends more
-/// than 2^-16: far beyond the rays' few-u error in angle). Orthographic: the origins themselves.
+/// Where the rays of `n` columns from column c (`rows` false) or `n` rows from row c (true) run
+/// (CullRegion::col_shape, row_shape). Pinhole: the view-plane band widened by half a pixel
+/// each side, whose edges through the eye bound the rays as pinhole_ray rounds them (culls()
+/// admits only views whose half pixel subtends more than 2^-16: far beyond the rays' few-u
+/// error in angle). Orthographic: the origins themselves.
 template <class T, bool Pinhole>
-void vector_shape(const CullView<T>& v, int r, int c, int bw, int bh, T* out) noexcept {
+void band_shape(const CullView<T>& v, int c, int n, bool rows, T* out) noexcept {
     if constexpr (Pinhole) {
         const PinholeBasis<T>& b = v.basis;
-        const double d = v.cam.distance;
-        const double x0 = b.scale * ((c - 0.5) - b.hc), x1 = b.scale * ((c + bw - 0.5) - b.hc);
-        const double y0 = b.scale * ((r - 0.5) - b.vc), y1 = b.scale * ((r + bh - 0.5) - b.vc);
-        const Vec3 &u = v.frame.u, &vv = v.frame.v, &w = v.frame.w;
-        const double n[4][3] = {{d * u.x + x0 * w.x, d * u.y + x0 * w.y, d * u.z + x0 * w.z},
-                                {-d * u.x - x1 * w.x, -d * u.y - x1 * w.y, -d * u.z - x1 * w.z},
-                                {d * vv.x + y0 * w.x, d * vv.y + y0 * w.y, d * vv.z + y0 * w.z},
-                                {-d * vv.x - y1 * w.x, -d * vv.y - y1 * w.y, -d * vv.z - y1 * w.z}};
-        for (int p = 0; p < 4; ++p) {
-            const double len = std::sqrt(n[p][0] * n[p][0] + n[p][1] * n[p][1] + n[p][2] * n[p][2]);
-            for (int a = 0; a < 3; ++a) out[3 * p + a] = T(n[p][a] / len);
+        const double d = v.cam.distance, mid = rows ? b.vc : b.hc;
+        const double lo = b.scale * ((c - 0.5) - mid), hi = b.scale * ((c + n - 0.5) - mid);
+        const Vec3 &a = rows ? v.frame.v : v.frame.u, &w = v.frame.w;
+        const double p[2][3] = {{d * a.x + lo * w.x, d * a.y + lo * w.y, d * a.z + lo * w.z},
+                                {-d * a.x - hi * w.x, -d * a.y - hi * w.y, -d * a.z - hi * w.z}};
+        for (int k = 0; k < 2; ++k) {
+            const double len = std::sqrt(p[k][0] * p[k][0] + p[k][1] * p[k][1] + p[k][2] * p[k][2]);
+            for (int e = 0; e < 3; ++e) out[3 * k + e] = T(p[k][e] / len);
         }
     } else {
-        out[0] = v.xs[c], out[1] = v.xs[c + bw - 1], out[2] = v.ys[r], out[3] = v.ys[r + bh - 1];
+        const T* at = rows ? v.ys : v.xs;
+        out[0] = at[c], out[1] = at[c + n - 1];
     }
 }
 
@@ -147,7 +148,6 @@ void setup_tile(const CullView<T>& v, CullRegion<T, Arch>& g, int k) noexcept {
             g.ray[k][j] = VectorRays<T, Arch>{{x, y, B(v.zw)}, B(T(1)), B(T(1)), B(T(1)), active};
         }
         g.bits[k][j] = bits;
-        vector_shape<T, Pinhole>(v, r, cb, R::BW, R::BH, g.shape[k][j]);
         // Lanes that are not pixels start at −inf: they never commit and never hold up the bound.
         g.t[k][j] = xsimd::select(active, S::inf(), -S::inf()), g.id[k][j] = S::no_id();
         if constexpr (Planes) {  // first: a plane bounds every pixel behind it from the start
@@ -166,9 +166,11 @@ void setup_tile(const CullView<T>& v, CullRegion<T, Arch>& g, int k) noexcept {
 /// centre lies within reach of the origins' rectangle).
 template <class T, class Arch, bool Pinhole>
 unsigned leaf_mask(const LeafSpheres<T>& ls, int count, const CullRegion<T, Arch>& g, int k, int j) noexcept {
+    using R = CullRegion<T, Arch>;
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const T* sh = g.shape[k][j];
+    const T* cs = g.col_shape[(g.col_of(k, j) - g.tx0 * kCullTileCols) / R::BW];
+    const T* rs = g.row_shape[(g.row_of(k, j) - g.ty0 * kCullTileRows) / R::BH];
     const B far(g.far_v[k][j]);
     unsigned out = 0;
     for (int s0 = 0; s0 < count; s0 += S::W) {
@@ -176,9 +178,9 @@ unsigned leaf_mask(const LeafSpheres<T>& ls, int count, const CullRegion<T, Arch
         const B reach = B::load_aligned(ls.reach + s0);
         auto ok = B::load_aligned(ls.lower + s0) <= far;
         if constexpr (Pinhole) {
-            for (int p = 0; p < 4; ++p) ok = ok & (((B(sh[3 * p]) * f0 + B(sh[3 * p + 1]) * f1) + B(sh[3 * p + 2]) * f2) <= reach);
+            for (const T* n : {cs, cs + 3, rs, rs + 3}) ok = ok & (((B(n[0]) * f0 + B(n[1]) * f1) + B(n[2]) * f2) <= reach);
         } else {
-            ok = ok & (f0 - reach <= B(sh[1])) & (f0 + reach >= B(sh[0])) & (f1 - reach <= B(sh[3])) & (f1 + reach >= B(sh[2]));
+            ok = ok & (f0 - reach <= B(cs[1])) & (f0 + reach >= B(cs[0])) & (f1 - reach <= B(rs[1])) & (f1 + reach >= B(rs[0]));
         }
         out |= S::bits(ok) << s0;
     }

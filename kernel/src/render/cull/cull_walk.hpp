@@ -154,7 +154,12 @@ void cull_region(const CullView<T>& v, int region, CullCounters& n) noexcept {
     CullRegion<T, Arch> g;
     g.tx0 = (region % across) * kCullRegionTiles, g.ty0 = (region / across) * kCullRegionTiles;
     g.nx = std::min(kCullRegionTiles, v.nx - g.tx0), g.ny = std::min(kCullRegionTiles, v.ny - g.ty0);
-    for (int k = 0; k < CullRegion<T, Arch>::K; ++k) g.far[k] = -std::numeric_limits<T>::infinity();
+    using R = CullRegion<T, Arch>;
+    for (int k = 0; k < R::K; ++k) g.far[k] = -std::numeric_limits<T>::infinity();
+    for (int c = 0; c < g.nx * kCullTileCols / R::BW; ++c)
+        band_shape<T, Pinhole>(v, g.tx0 * kCullTileCols + c * R::BW, R::BW, false, g.col_shape[c]);
+    for (int r = 0; r < g.ny * kCullTileRows / R::BH; ++r)
+        band_shape<T, Pinhole>(v, g.ty0 * kCullTileRows + r * R::BH, R::BH, true, g.row_shape[r]);
     for (int y = 0; y < g.ny; ++y)
         for (int x = 0; x < g.nx; ++x) setup_tile<T, Arch, Pinhole, Planes>(v, g, y * kCullRegionTiles + x);
     walk<T, Arch, Pinhole>(v, g, n);
