@@ -57,7 +57,7 @@ constexpr std::size_t kCheckAbove = std::size_t(64) << 20;
 // per tile its start and its count per thread, and per sphere the scene's front-to-back copy
 // (6 values, kept with the scene), its binning entry and one tile-row entry (6 values and 6
 // ints each). Spheres listed in many rows, and the threads' tile-row buffers, need more; that
-// allocation is guarded by the catch alone.
+// allocation is guarded by the catch alone. Culled views need far less (below).
 struct Need {
     std::size_t output, workspace;
     [[nodiscard]] std::size_t total() const noexcept { return output + workspace; }
@@ -71,6 +71,11 @@ Need bytes_needed(const Scene& scene, const ViewPlane& vp, const RenderOptions& 
     const std::size_t cols = (std::size_t(vp.hres) + 7) / 8, rows = (std::size_t(vp.vres) + 15) / 16;
     const std::size_t tile = 4 * (std::size_t(thread_count(opt)) + 1);
     const std::size_t workspace = (8 * cols + 16 * rows) * sz + tile * cols * rows + scene.sphere_count() * (18 * sz + 48);
+    // The culled pass (render/cull/) keeps per view only the origins, a byte per sphere for the
+    // stats, and per thread one region's rays and depths (< 1 MiB).
+    if (opt.binning && detail::culls(scene.impl(), vp, opt.camera))
+        return {output, (8 * cols + 8 * rows) * sz + (opt.stats != nullptr ? scene.sphere_count() : 0) +
+                            (std::size_t(1) << 20) * std::size_t(thread_count(opt))};
     return {output, workspace};
 }
 

@@ -26,6 +26,7 @@ struct CullWork {
     AlignedVector<T> xs, ys;
     std::vector<std::uint8_t> tested;
     std::vector<CullCounters> counters;
+    AlignedVector<std::byte> regions;  ///< per thread, one region's state (CullKernels::bytes)
 };
 
 // The pad of node_project.hpp, and the float terms of each camera's box projection.
@@ -113,12 +114,16 @@ void render_hits_culled(const Scene::Impl& m, const ViewPlane& vp, const RenderO
     CullFn<T> fn;
     if constexpr (sizeof(T) == sizeof(float)) fn = k.f32[pinhole ? 1 : 0][planes];
     else fn = k.f64[pinhole ? 1 : 0][planes];
+    const std::size_t bytes = ((sizeof(T) == sizeof(float) ? k.bytes_f32 : k.bytes_f64) + 63) / 64 * 64;
+    w.regions.resize(bytes * std::size_t(std::max(threads, 1)));
     const int regions = ((v.ny + kCullRegionTiles - 1) / kCullRegionTiles) * ((v.nx + kCullRegionTiles - 1) / kCullRegionTiles);
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-        CullCounters& n = w.counters[std::size_t(omp_get_thread_num())];
+        const std::size_t me = std::size_t(omp_get_thread_num());
+        CullCounters& n = w.counters[me];
+        void* const scratch = w.regions.data() + me * bytes;
 #pragma omp for schedule(dynamic, 1)
-        for (int g = 0; g < regions; ++g) fn(v, g, n);
+        for (int g = 0; g < regions; ++g) fn(v, g, scratch, n);
     }
     if (opt.stats == nullptr) return;
     RenderStats& st = *opt.stats;

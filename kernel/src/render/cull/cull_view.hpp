@@ -59,9 +59,11 @@ struct CullCounters {
 };
 
 /// Renders region `region` (block row region / blocks_per_row, block column region %
-/// blocks_per_row) completely: its pixels' t, id and bytes are written.
+/// blocks_per_row) completely: its pixels' t, id and bytes are written. `scratch`: the calling
+/// thread's region state, CullKernels::bytes of it, 64-byte aligned (a region's rays and depths
+/// are a few hundred KB: the heap, not a host thread's stack).
 template <class T>
-using CullFn = void (*)(const CullView<T>&, int region, CullCounters&);
+using CullFn = void (*)(const CullView<T>&, int region, void* scratch, CullCounters&);
 
 }  // namespace lanecast::detail
 
@@ -71,6 +73,7 @@ namespace lanecast::detail {
 struct CullKernels {
     CullFn<float> f32[2][2];
     CullFn<double> f64[2][2];
+    std::size_t bytes_f32, bytes_f64;  ///< the scratch each precision's kernels need
 };
 
 }  // namespace lanecast::detail

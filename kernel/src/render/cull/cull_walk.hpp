@@ -8,6 +8,8 @@
 #include <atomic>
 #include <bit>
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -149,9 +151,10 @@ void store_region(const CullView<T>& v, const CullRegion<T, Arch>& g) noexcept {
 }
 
 template <class T, class Arch, bool Pinhole, bool Planes>
-void cull_region(const CullView<T>& v, int region, CullCounters& n) noexcept {
+void cull_region(const CullView<T>& v, int region, void* scratch, CullCounters& n) noexcept {
+    static_assert(std::is_trivially_default_constructible_v<CullRegion<T, Arch>> && alignof(CullRegion<T, Arch>) <= 64);
     const int across = (v.nx + kCullRegionTiles - 1) / kCullRegionTiles;
-    CullRegion<T, Arch> g;
+    CullRegion<T, Arch>& g = *new (scratch) CullRegion<T, Arch>;
     g.tx0 = (region % across) * kCullRegionTiles, g.ty0 = (region / across) * kCullRegionTiles;
     g.nx = std::min(kCullRegionTiles, v.nx - g.tx0), g.ny = std::min(kCullRegionTiles, v.ny - g.ty0);
     using R = CullRegion<T, Arch>;
@@ -174,6 +177,7 @@ CullKernels make_cull_kernels() noexcept {
     k.f32[1][0] = &cull_region<float, Arch, true, false>, k.f32[1][1] = &cull_region<float, Arch, true, true>;
     k.f64[0][0] = &cull_region<double, Arch, false, false>, k.f64[0][1] = &cull_region<double, Arch, false, true>;
     k.f64[1][0] = &cull_region<double, Arch, true, false>, k.f64[1][1] = &cull_region<double, Arch, true, true>;
+    k.bytes_f32 = sizeof(CullRegion<float, Arch>), k.bytes_f64 = sizeof(CullRegion<double, Arch>);
     return k;
 }
 
