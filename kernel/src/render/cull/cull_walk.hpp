@@ -104,6 +104,18 @@ void visit_leaf(const CullView<T>& v, CullRegion<T, Arch>& g, std::uint32_t firs
         }
 }
 
+/// Starts loading a child that was pushed: a node's 4 cache lines, or a leaf's 6 sphere arrays
+/// (at 10^6 spheres and more each is a miss to memory, and the walk does other work first).
+template <class T>
+inline void prefetch_child(const CullView<T>& v, std::uint32_t first, int count) noexcept {
+    if (count == 0) {
+        const char* node = reinterpret_cast<const char*>(v.bvh->nodes.data() + first);
+        for (int line = 0; line < int(sizeof(BvhNode)); line += 64) __builtin_prefetch(node + line);
+        return;
+    }
+    for (const T* a : {v.cx, v.cy, v.cz, v.r, v.r2, v.id}) __builtin_prefetch(a + first);
+}
+
 /// The walk: children near to far (BvhStack), a child kept only if its nearest possible root is
 /// not beyond the farthest bound of the tiles it reaches; re-checked when popped, since the
 /// bounds have only come nearer since it was pushed.
@@ -129,6 +141,7 @@ void walk(const CullView<T>& v, CullRegion<T, Arch>& g, CullCounters& n) noexcep
             const TileSpan sp = span_of(g, cr.c0[c], cr.c1[c], cr.r0[c], cr.r1[c]);
             if (sp.x0 > sp.x1 || T(cr.near[c]) > g.far_over(sp.x0, sp.x1, sp.y0, sp.y1)) continue;
             stack.push_by_distance(base, {cr.near[c], node.first[c], node.count[c], sp});
+            prefetch_child(v, node.first[c], node.count[c]);
         }
     }
 }
