@@ -1,10 +1,9 @@
 #pragma once
 // The culled render's tiles (docs/design.md §10, §13): a region's pixels, 8 × 8 per tile, each
 // tile keeping its pixels' nearest t and id and the farthest of them (a hierarchical depth
-// bound, Greene et al. 1993, "Hierarchical Z-buffer visibility"). A tile solves the spheres a
-// leaf hands it with the binned tile kernels' rays and solves, operation for operation, so the
-// answers equal the unbinned render's bit for bit: nearest t, the lower id on an exact tie,
-// whatever order the tree gives.
+// bound, Greene et al. 1993, "Hierarchical Z-buffer visibility"), and its vectors' rays, made
+// as the binned tile kernels make them, operation for operation, so that the leaves' solves
+// (cull_leaf.hpp) give the unbinned render's answers bit for bit.
 #include "common/set_bits.hpp"
 #include "render/cull/node_project.hpp"
 #include "render/pinhole/pinhole_kernel.hpp"
@@ -75,17 +74,6 @@ struct CullRegion {
     /// Vector j's first pixel row and column within tile k.
     [[nodiscard]] int row_of(int k, int j) const noexcept { return (ty0 + k / kCullRegionTiles) * kCullTileRows + (j / NSUB) * BH; }
     [[nodiscard]] int col_of(int k, int j) const noexcept { return (tx0 + k % kCullRegionTiles) * kCullTileCols + (j % NSUB) * BW; }
-};
-
-/// A leaf's spheres as the tiles read them, padded to whole vectors: pinhole f = e − c and
-/// c = |f|² − r² (the pinhole kernel's per-view terms), orthographic cx, cy and fz = zw − cz
-/// (f0, f1, f2; c unused); r², id; `reach`, the distance from a ray within which the solve can
-/// accept it (pinhole: from the centre to the ray's line; orthographic: from the centre's x or y
-/// to the ray's), and `lower`, below every root.
-template <class T>
-struct LeafSpheres {
-    alignas(64) T f0[32], f1[32], f2[32], c[32], r[32], r2[32], id[32], reach[32], lower[32];
-    unsigned valid;  ///< which entries are spheres (r² > 0: the padding sphere never is)
 };
 
 /// Where the rays of `n` columns from column c (`rows` false) or `n` rows from row c (true) run
@@ -160,75 +148,18 @@ void setup_tile(const CullView<T>& v, CullRegion<T, Arch>& g, int k) noexcept {
     g.update_far(k);
 }
 
-/// The leaf spheres that may hit some ray of vector j of tile k with a root not beyond the
-/// vector's bound, as bits: one vector test per W spheres (pinhole: the sphere, widened by its
-/// reach and by the test's own rounding, meets all four planes' half-spaces; orthographic: its
-/// centre lies within reach of the origins' rectangle).
-template <class T, class Arch, bool Pinhole>
-unsigned leaf_mask(const LeafSpheres<T>& ls, int count, const CullRegion<T, Arch>& g, int k, int j) noexcept {
-    using R = CullRegion<T, Arch>;
-    using S = Simd<T, Arch>;
-    using B = typename S::B;
-    const T* cs = g.col_shape[(g.col_of(k, j) - g.tx0 * kCullTileCols) / R::BW];
-    const T* rs = g.row_shape[(g.row_of(k, j) - g.ty0 * kCullTileRows) / R::BH];
-    const B far(g.far_v[k][j]);
-    unsigned out = 0;
-    for (int s0 = 0; s0 < count; s0 += S::W) {
-        const B f0 = B::load_aligned(ls.f0 + s0), f1 = B::load_aligned(ls.f1 + s0), f2 = B::load_aligned(ls.f2 + s0);
-        const B reach = B::load_aligned(ls.reach + s0);
-        auto ok = B::load_aligned(ls.lower + s0) <= far;
-        if constexpr (Pinhole) {
-            for (const T* n : {cs, cs + 3, rs, rs + 3}) ok = ok & (((B(n[0]) * f0 + B(n[1]) * f1) + B(n[2]) * f2) <= reach);
-        } else {
-            ok = ok & (f0 - reach <= B(cs[1])) & (f0 + reach >= B(cs[0])) & (f1 - reach <= B(rs[1])) & (f1 + reach >= B(rs[0]));
-        }
-        out |= S::bits(ok) << s0;
-    }
-    return out & ls.valid;
-}
+/// Region tiles [x0, x1] × [y0, y1].
+struct TileSpan {
+    std::uint8_t x0, x1, y0, y1;
+};
 
-/// Solves, for each vector of tile k, the leaf spheres leaf_mask gives it, nearest root first
-/// by no order at all (commit keeps the nearest t and, on a tie, the lower id), then renews the
-/// bounds. Returns the spheres solved for some vector.
-template <class T, class Arch, bool Pinhole>
-unsigned solve_tile(const CullView<T>& v, const LeafSpheres<T>& ls, int count, CullRegion<T, Arch>& g, int k) noexcept {
-    using R = CullRegion<T, Arch>;
-    using S = Simd<T, Arch>;
-    using B = typename S::B;
-    using M = typename S::M;
-    const B eps(v.epsilon);
-    unsigned any = 0;
-    bool changed = false;
-    for (int j = 0; j < R::TV; ++j) {
-        if (g.bits[k][j] == 0) continue;
-        const unsigned mask = leaf_mask<T, Arch, Pinhole>(ls, count, g, k, j);
-        if (mask == 0) continue;
-        any |= mask;
-        const VectorRays<T, Arch>& vr = g.ray[k][j];
-        const RayLanes<T, Arch> ray{{B(v.basis.ex), B(v.basis.ey), B(v.basis.ez)}, vr.d, vr.a, vr.inv_a, vr.sqrt_a,
-                                    vr.valid, eps, S::inf(), B(T(1)), false};
-        B best_t = g.t[k][j], best_id = g.id[k][j];
-        bool hit = false;
-        for (const int s : set_bits(mask)) {
-            if (xsimd::all(best_t < B(ls.lower[s]))) continue;  // an earlier sphere of the leaf hid it
-            M ok = vr.valid;
-            B t;
-            if constexpr (Pinhole) {
-                t = pinhole_sphere(ray, Batch3<T, Arch>{B(ls.f0[s]), B(ls.f1[s]), B(ls.f2[s])}, B(ls.c[s]), B(ls.r2[s]), ok);
-            } else {
-                t = ortho_sphere(Batch3<T, Arch>{vr.d.x - B(ls.f0[s]), vr.d.y - B(ls.f1[s]), B(ls.f2[s])}, B(ls.r2[s]), eps, ok);
-            }
-            if (xsimd::none(ok)) continue;
-            S::template commit<true>(ok, t, B(ls.id[s]), best_t, best_id);
-            hit = true;
-        }
-        if (!hit) continue;
-        g.t[k][j] = best_t, g.id[k][j] = best_id;
-        g.update_vector(k, j);
-        changed = true;
-    }
-    if (changed) g.update_far(k);
-    return any;
+/// The region tiles a pixel rectangle reaches (empty: x0 > x1 or y0 > y1).
+template <class T, class Arch>
+TileSpan span_of(const CullRegion<T, Arch>& g, int c0, int c1, int r0, int r1) noexcept {
+    const int x0 = std::max(c0 / kCullTileCols - g.tx0, 0), x1 = std::min(c1 / kCullTileCols - g.tx0, g.nx - 1);
+    const int y0 = std::max(r0 / kCullTileRows - g.ty0, 0), y1 = std::min(r1 / kCullTileRows - g.ty0, g.ny - 1);
+    if (x0 > x1 || y0 > y1) return {1, 0, 1, 0};
+    return {std::uint8_t(x0), std::uint8_t(x1), std::uint8_t(y0), std::uint8_t(y1)};
 }
 
 }  // namespace
