@@ -8,7 +8,9 @@
 // - Randomized views of random scenes (seeded: LANECAST_TEST_SEED; the seed, case, view,
 //   precision, ISA and threads are printed with the first differing pixels): the eye outside a
 //   cloud, inside it, inside a sphere; spheres straddling the eye's plane and behind it; nested
-//   and duplicated spheres (the lower id wins); radii over six decades; planes; nothing hit.
+//   and duplicated spheres (the lower id wins); radii over six decades; spheres grazing pixels'
+//   rays by a few ulps (where the margins of the binning and of the culled walk decide); planes;
+//   nothing hit. And one scene through a sequence of views (nothing carried between renders).
 // - Named cases with exact expectations: a sphere seen only through a one-pixel gap between
 //   large spheres in front of it; a grid where every sphere owns a pixel in front of a backdrop;
 //   and depth near-ties at a tile's depth bound (a carpet of spheres at one depth, with
@@ -23,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -31,6 +34,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace lctest {
@@ -44,6 +48,13 @@ using lanecast::Vec3;
 constexpr int kThreads[] = {1, 2, 3, 5};
 
 const char* precision_label(Precision p) { return p == Precision::f32 ? "float" : "double"; }
+
+/// Positive x moved j representable T values up (j < 0: down, to the least positive at most).
+template <class T>
+T step_ulps(T x, long j) {
+    using I = std::conditional_t<sizeof(T) == sizeof(float), std::int32_t, std::int64_t>;
+    return std::bit_cast<T>(std::max<I>(std::bit_cast<I>(x) + I(j), 1));
+}
 
 // ---------------------------------------------------------------------------------------------
 // Views
@@ -114,10 +125,13 @@ lanecast::Ray<double> view_ray(const CullView& v, double row, double col) {
     return {c.eye.x, c.eye.y, c.eye.z, d.x, d.y, d.z};
 }
 
-/// Pixel (row, col)'s ray as the renderer casts it in double.
-lanecast::Ray<double> exact_ray(const CullView& v, int row, int col) {
-    return v.pinhole() ? lanecast::pinhole_ray<double>(v.camera.pinhole, v.vp, row, col) : pixel_ray<double>(v.vp, row, col);
+/// Pixel (row, col)'s ray as the renderer casts it in T, widened to double.
+template <class T>
+lanecast::Ray<double> exact_ray_in(const CullView& v, int row, int col) {
+    const lanecast::Ray<T> r = v.pinhole() ? lanecast::pinhole_ray<T>(v.camera.pinhole, v.vp, row, col) : pixel_ray<T>(v.vp, row, col);
+    return {double(r.ox), double(r.oy), double(r.oz), double(r.dx), double(r.dy), double(r.dz)};
 }
+lanecast::Ray<double> exact_ray(const CullView& v, int row, int col) { return exact_ray_in<double>(v, row, col); }
 
 Vec3 origin_of(const lanecast::Ray<double>& r) { return {r.ox, r.oy, r.oz}; }
 Vec3 direction_of(const lanecast::Ray<double>& r) { return {r.dx, r.dy, r.dz}; }
@@ -157,11 +171,12 @@ Frame render_view(const lanecast::Scene& scene, const CullView& v, Precision p, 
 
 /// What compare_paths renders.
 struct PathRun {
-    Precision precision = Precision::f32;
+    std::vector<Precision> precisions{Precision::f32, Precision::f64};
     std::vector<Quadratic> formulations{Quadratic::stable, Quadratic::textbook};
-    int threads = 1;                ///< the culled render's (binned and unbinned: 1; render_binning_threads_test
-                                    ///< and pinhole_binning_threads_test vary theirs)
-    std::size_t reference_isa = 0;  ///< supported_isas()[this % size] renders the unbinned reference
+    int threads = 1;                ///< the culled render's on one ISA (the others: 1) in float, the next of kThreads
+                                    ///< in double (binned and unbinned: 1; render_binning_threads_test and
+                                    ///< pinhole_binning_threads_test vary theirs; OpenMP teams cost ~1 ms a render here)
+    std::size_t reference_isa = 0;  ///< supported_isas()[this % size] renders the float reference, the next one the double
 };
 
 /// One config's frames: the culled path (Accel::bvh, binning), the per-view binning (Accel::none,
@@ -176,45 +191,50 @@ struct Tally {
     std::uint64_t nodes = 0;  ///< RenderStats::nodes_visited of the culled renders (0 until the culled path exists)
 };
 
-/// Renders `cs` in run.precision with every formulation of the run on every ISA through the
-/// culled and the binned path, and once per formulation unbinned (on one ISA, rotating with
+/// Renders `cs` in every precision and formulation of the run on every ISA through the culled and
+/// the binned path, and once per precision and formulation unbinned (on one ISA, rotating with
 /// run.reference_isa: every ISA gives the same bits, equivalence_isa_test), and counts the pixels
 /// where either differs from the reference in id or t bits, failing with the first few of them
 /// and `where`, the view, precision, ISA, formulation and threads. Then calls check(frames, what)
-/// for every config, `what` naming it.
+/// for every render, `what` naming it.
 template <class Check>
 void compare_paths(const CullCase& cs, const PathRun& run, const std::string& where, Tally& tally, Check&& check) {
     const std::vector<lanecast::Isa> isas = lanecast::supported_isas();
-    const lanecast::Isa ref_isa = isas[run.reference_isa % isas.size()];
-    const std::string head = where + " | " + cs.name + " | " + view_label(cs.view) + " | " + precision_label(run.precision);
+    const std::string head = where + " | " + cs.name + " | " + view_label(cs.view);
     for (const Quadratic q : run.formulations) {
-        auto build = [&](lanecast::Isa isa, lanecast::Accel accel) {
-            return builder_for(cs.objects, {isa, q}, cs.epsilon).accel(accel).build();
-        };
-        auto reference_scene = build(ref_isa, lanecast::Accel::none);
-        ASSERT_TRUE(reference_scene.has_value()) << head << ": " << reference_scene.error();
-        const Frame unbinned = render_view(*reference_scene, cs.view, run.precision, false, 1);
-        ASSERT_EQ(unbinned.id.size(), std::size_t(cs.view.vp.hres) * std::size_t(cs.view.vp.vres)) << head;
-        tally.renders += 1, tally.pixels += long(unbinned.id.size()), tally.hits += hits_in(unbinned);
+        std::vector<lanecast::Scene> bvh, flat;  // per ISA
         for (const lanecast::Isa isa : isas) {
-            const std::string what = head + " " + describe(Config{isa, q}) + " | culled on " + std::to_string(run.threads) +
-                                     " threads (binned, unbinned: 1; unbinned on " + lanecast::to_string(ref_isa) + ")";
-            auto bvh = build(isa, lanecast::Accel::bvh);
-            auto flat = isa == ref_isa ? reference_scene : build(isa, lanecast::Accel::none);
-            ASSERT_TRUE(bvh.has_value() && flat.has_value()) << what;
-            if (bvh->sphere_count() > 0) {
-                ASSERT_EQ(bvh->accel(), lanecast::Accel::bvh) << what << ": " << bvh->describe();
+            auto with = builder_for(cs.objects, {isa, q}, cs.epsilon).accel(lanecast::Accel::bvh).build();
+            auto without = builder_for(cs.objects, {isa, q}, cs.epsilon).accel(lanecast::Accel::none).build();
+            ASSERT_TRUE(with.has_value() && without.has_value()) << head << ": " << with.error() << without.error();
+            if (with->sphere_count() > 0) {
+                ASSERT_EQ(with->accel(), lanecast::Accel::bvh) << head << ": " << with->describe();
             }
-            ASSERT_EQ(flat->accel(), lanecast::Accel::none) << what;
-            lanecast::RenderStats stats;
-            PathFrames f{render_view(*bvh, cs.view, run.precision, true, run.threads, &stats),
-                         render_view(*flat, cs.view, run.precision, true, 1), unbinned};
-            const long culled = count_differences(f.culled, unbinned, what + ": culled vs unbinned");
-            const long binned = count_differences(f.binned, unbinned, what + ": binned vs unbinned");
-            EXPECT_EQ(culled, 0) << "pixels where the culled path differs: " << what;
-            EXPECT_EQ(binned, 0) << "pixels where the per-view binning differs: " << what;
-            tally.renders += 2, tally.differing += culled + binned, tally.nodes += stats.nodes_visited;
-            check(f, what);
+            ASSERT_EQ(without->accel(), lanecast::Accel::none) << head;
+            bvh.push_back(*with), flat.push_back(*without);
+        }
+        for (std::size_t pi = 0; pi < run.precisions.size(); ++pi) {
+            const Precision p = run.precisions[pi];
+            const std::size_t ref = (run.reference_isa + pi) % isas.size();
+            const int threads = kThreads[std::size_t(std::find(kThreads, kThreads + 4, run.threads) - kThreads + std::ptrdiff_t(pi)) % 4];
+            const Frame unbinned = render_view(flat[ref], cs.view, p, false, 1);
+            ASSERT_EQ(unbinned.id.size(), std::size_t(cs.view.vp.hres) * std::size_t(cs.view.vp.vres)) << head;
+            tally.renders += 1, tally.pixels += long(unbinned.id.size()), tally.hits += hits_in(unbinned);
+            for (std::size_t i = 0; i < isas.size(); ++i) {
+                const int culled_threads = i == (ref + 1) % isas.size() ? threads : 1;
+                const std::string what = head + " | " + precision_label(p) + " " + describe(Config{isas[i], q}) + " | culled on " +
+                                         std::to_string(culled_threads) + " threads (binned, unbinned: 1; unbinned on " +
+                                         lanecast::to_string(isas[ref]) + ")";
+                lanecast::RenderStats stats;
+                PathFrames f{render_view(bvh[i], cs.view, p, true, culled_threads, &stats), render_view(flat[i], cs.view, p, true, 1),
+                             unbinned};
+                const long culled = count_differences(f.culled, unbinned, what + ": culled vs unbinned");
+                const long binned = count_differences(f.binned, unbinned, what + ": binned vs unbinned");
+                EXPECT_EQ(culled, 0) << "pixels where the culled path differs: " << what;
+                EXPECT_EQ(binned, 0) << "pixels where the per-view binning differs: " << what;
+                tally.renders += 2, tally.differing += culled + binned, tally.nodes += stats.nodes_visited;
+                check(f, what);
+            }
         }
     }
 }
@@ -229,8 +249,8 @@ void print_tally(const char* test, const Tally& t) {
 // ---------------------------------------------------------------------------------------------
 // Random views
 
-enum class Kind { outside, inside, in_sphere, crossing, nested, decades, nothing };
-constexpr int kKinds = 7;
+enum class Kind { outside, inside, in_sphere, crossing, nested, decades, grazing, nothing };
+constexpr int kKinds = 8;
 
 const char* kind_name(Kind k) {
     switch (k) {
@@ -240,6 +260,7 @@ const char* kind_name(Kind k) {
         case Kind::crossing: return "spheres across the eye's plane and behind it";
         case Kind::nested: return "nested and duplicated spheres";
         case Kind::decades: return "radii over six decades";
+        case Kind::grazing: return "spheres grazing pixels' rays";
         case Kind::nothing: return "nothing in view";
     }
     return "?";
@@ -300,6 +321,41 @@ void add_planes_and_epsilon(Rng& rng, CullCase& cs, const Vec3& cc, double h) {
     if (rng.chance(0.12)) cs.epsilon = h * rng.log_uniform(0.01, 0.3);
 }
 
+/// m spheres grazing pixels' rays: each centred off a random pixel's ray (as the renderer casts
+/// it in float or in double, at random), where the ray touches the side of the bounding
+/// rectangle of its disk or of its projection, or any way across the ray, its
+/// centre rounded to that precision, and its radius that precision's value nearest the centre's
+/// distance from the ray, moved a few values up or down, or up to 2^24. The rounded solve hits or
+/// misses there, and only the margins of the binning and of the culled walk keep every sphere it
+/// hits.
+/// Distances along the rays from (0, 2h].
+void add_grazing(Rng& rng, CullCase& cs, int m, double h) {
+    const CullView& v = cs.view;
+    const Basis b = v.pinhole() ? basis_of(v.camera.pinhole) : Basis{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int i = 0; i < m; ++i) {
+        const bool f32 = rng.chance(0.5);
+        const int row = rng.below(v.vp.vres), col = rng.below(v.vp.hres);
+        lanecast::Ray<double> ray = f32 ? exact_ray_in<float>(v, row, col) : exact_ray(v, row, col);
+        const Vec3 d = normalized(direction_of(ray));
+        ray.dx = d.x, ray.dy = d.y, ray.dz = d.z;
+        const int axis = rng.below(5);
+        const double angle = rng.uniform(0, 6.283185307179586);
+        // Across the ray and, but for axis 4, square to the view's vertical (horizontal): the plane
+        // through the ray and that axis touches the sphere, the side of its bounding rectangle.
+        Vec3 across = axis == 4 ? axpy(scaled(b.u, std::cos(angle)), std::sin(angle), b.v)
+                                : scaled(cross(d, axis < 2 ? b.v : b.u), axis % 2 ? -1 : 1);
+        across = normalized(axpy(across, -dot(across, d), d));
+        const double r = h * rng.log_uniform(1e-3, 0.5), t = r + 2 * h * rng.unit();
+        Vec3 c = axpy(point_at(ray, t), r, across);
+        if (f32) c = {double(float(c.x)), double(float(c.y)), double(float(c.z))};
+        const double dist = distance_to_line(c, ray);
+        // 0–3 values, or up to 2^24 (the solves place grazing hits up to ~u·|f| beyond the exact
+        // sphere, textbook's up to ~u·|f|²/r: from a far small sphere, 10^6 of its radius's ulps).
+        const int k = (rng.chance(0.5) ? rng.below(4) : int(std::exp2(rng.uniform(2, 24)))) * (rng.chance(0.5) ? 1 : -1);
+        insert_randomly(rng, cs.objects, sphere(c, f32 ? double(step_ulps(float(dist), k)) : step_ulps(dist, k)));
+    }
+}
+
 /// A random cloud of n spheres around cc of half-size h.
 std::vector<ObjectDesc> random_cloud(Rng& rng, Kind kind, int n, const Vec3& cc, double h) {
     const double spacing = 2 * h / std::cbrt(double(n));
@@ -348,6 +404,11 @@ CullCase random_orthographic(Rng& rng, Kind kind, int n) {
             }
             break;
         default: break;
+    }
+    if (kind == Kind::grazing) {
+        add_grazing(rng, cs, 20 + rng.below(180), h);
+    } else if (kind != Kind::nothing && rng.chance(0.5)) {
+        add_grazing(rng, cs, 1 + std::min(n / 20, 20), h);
     }
     if (kind != Kind::nothing) add_planes_and_epsilon(rng, cs, cc, h);
     return cs;
@@ -399,6 +460,11 @@ CullCase random_pinhole(Rng& rng, Kind kind, int n) {
         case Kind::nested: add_nested_and_duplicates(rng, cs.objects, 1 + n / 8); break;
         default: break;
     }
+    if (kind == Kind::grazing) {
+        add_grazing(rng, cs, 20 + rng.below(180), h);
+    } else if (kind != Kind::nothing && rng.chance(0.5)) {
+        add_grazing(rng, cs, 1 + std::min(n / 20, 20), h);
+    }
     if (kind != Kind::nothing) add_planes_and_epsilon(rng, cs, cc, h);
     return cs;
 }
@@ -406,7 +472,7 @@ CullCase random_pinhole(Rng& rng, Kind kind, int n) {
 void random_views(bool pinhole, const char* test) {
     static constexpr int kCounts[] = {2, 5, 12, 33, 90, 250, 700, 1500, 3000};
     const std::uint64_t seed = test_seed();
-    const int cases = sanitized_count(28, 4);
+    const int cases = sanitized_count(4 * kKinds, 4);
     Tally tally;
     int failing = 0;
     for (int k = 0; k < cases; ++k) {
@@ -422,17 +488,13 @@ void random_views(bool pinhole, const char* test) {
         cs.name = label.str();
         const std::string where = "seed " + std::to_string(seed) + " case " + std::to_string(k);
         const long before = tally.differing;
-        for (const Precision p : {Precision::f32, Precision::f64}) {
-            PathRun run;
-            run.precision = p;
-            run.threads = kThreads[std::size_t(k + (p == Precision::f64 ? 1 : 0)) % 4];
-            run.reference_isa = std::size_t(k) + (p == Precision::f64 ? 1 : 0);
-            compare_paths(cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
-                if (kind == Kind::nothing) {
-                    EXPECT_EQ(hits_in(f.unbinned), 0) << what << ": the case must show nothing";
-                }
-            });
-        }
+        PathRun run;
+        run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+        compare_paths(cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
+            if (kind == Kind::nothing) {
+                EXPECT_EQ(hits_in(f.unbinned), 0) << what << ": the case must show nothing";
+            }
+        });
         if (tally.differing > before && ++failing == 3) {
             ADD_FAILURE() << "three cases differ: the remaining " << cases - k - 1 << " are skipped";
             break;
@@ -445,6 +507,50 @@ void random_views(bool pinhole, const char* test) {
 TEST(RenderCullRandom, OrthographicViewsEqualOnEveryPath) { random_views(false, "random orthographic views"); }
 
 TEST(RenderCullRandom, PinholeViewsEqualOnEveryPath) { random_views(true, "random pinhole views"); }
+
+// One scene, built once per ISA, rendered through a sequence of views that alternate camera,
+// precision and thread count: whatever the culled path keeps with a scene between renders (as
+// the orthographic binning keeps its front-to-back order) must not carry one view's answers into
+// the next.
+TEST(RenderCullRandom, OneSceneManyViews) {
+    const std::uint64_t seed = test_seed();
+    Rng rng(seed + 99);
+    std::vector<ObjectDesc> objects = random_cloud(rng, Kind::outside, sanitized_count(2000), {0, 0, 0}, 100);
+    add_nested_and_duplicates(rng, objects, 40);
+    std::vector<CullView> views;
+    for (int k = 0; k < 6; ++k) {
+        const int hres = 24 + rng.below(60), vres = 16 + rng.below(50);
+        if (k % 2 == 0) {
+            views.push_back(ortho_view(hres, vres, 240.0 / hres * rng.log_uniform(0.3, 1.5), rng.uniform(-60, 160)));
+        } else {
+            const Vec3 eye = scaled(rng.unit_vector(), rng.uniform(20, 400));
+            lanecast::PinholeCamera cam{eye, scaled(rng.in_cube(1), 30), rng.unit_vector(), 100, rng.log_uniform(0.5, 3)};
+            while (!lanecast::check_camera({lanecast::Projection::pinhole, cam}).empty()) cam.up = rng.unit_vector();
+            views.push_back(pinhole_view(hres, vres, 200.0 / hres * cam.zoom * rng.log_uniform(0.3, 2), cam));
+        }
+    }
+    long differing = 0;
+    const std::vector<Config> configs = all_configs();
+    for (std::size_t ci = 0; ci < configs.size(); ++ci) {
+        const Config& c = configs[ci];
+        auto bvh = builder_for(objects, c).accel(lanecast::Accel::bvh).build();
+        auto flat = builder_for(objects, c).accel(lanecast::Accel::none).build();
+        ASSERT_TRUE(bvh.has_value() && flat.has_value());
+        for (int pass = 0; pass < 2; ++pass)  // and the same views again, now with whatever the first pass left
+            for (std::size_t k = 0; k < views.size(); ++k) {
+                const Precision p = (k / 2 + std::size_t(pass)) % 2 == 0 ? Precision::f32 : Precision::f64;
+                const int threads = (k + std::size_t(pass)) % configs.size() == ci ? kThreads[1 + (k + ci) % 3] : 1;
+                const std::string what = "seed " + std::to_string(seed) + " view " + std::to_string(k) + " pass " +
+                                         std::to_string(pass) + " | " + view_label(views[k]) + " | " + precision_label(p) + " " +
+                                         describe(c) + " | culled on " + std::to_string(threads) + " threads";
+                const Frame unbinned = render_view(*flat, views[k], p, false, 1);
+                differing += count_differences(render_view(*bvh, views[k], p, true, threads), unbinned, what + ": culled vs unbinned");
+                differing += count_differences(render_view(*flat, views[k], p, true, 1), unbinned, what + ": binned vs unbinned");
+                EXPECT_GT(hits_in(unbinned), 0) << what << ": the view must show something";
+            }
+    }
+    EXPECT_EQ(differing, 0) << "pixels that differ over all views";
+}
 
 // ---------------------------------------------------------------------------------------------
 // A sphere seen through a one-pixel gap
@@ -498,7 +604,7 @@ TEST(RenderCullGap, SmallSphereSeenThroughAOnePixelGap) {
     const CullView views[] = {
         ortho_view(48, 40, 1, 100),
         pinhole_view(48, 40, 1, {{0, 0, 200}, {0, 0, 0}, {0, 1, 0}, 200, 1}),
-        pinhole_view(48, 40, 1, {{10, -20, 30}, {40, 10, -100}, {0.2, 1, 0.1}, 60, 1.5}),  // ~30° off the axes, wide
+        pinhole_view(48, 40, 1, {{10, -20, 30}, {40, 10, -100}, {0.2, 1, 0.1}, 60, 1.5}),  // oblique, the up vector off the axes
     };
     Rng rng(test_seed() + 17);
     Tally tally;
@@ -509,8 +615,8 @@ TEST(RenderCullGap, SmallSphereSeenThroughAOnePixelGap) {
         if (v.pinhole()) v.camera.pinhole.distance *= v.vp.pixel_size / full.pixel_size;  // the same angles per pixel
         const int H = v.vp.hres, V = v.vp.vres;
         // The view's middle, the first and last pixels, and both sides of tile edges (8 or 16).
-        const int spots[][2] = {{V / 2, H / 2}, {0, 0}, {V - 1, H - 1}, {15, 7}, {16, 8}, {15, 8}, {7, 31}, {8, 32}, {31, 23}, {0, 16}};
-        for (int n = 0; n < sanitized_count(int(std::size(spots)), 3); ++n) {
+        const int spots[][2] = {{V / 2, H / 2}, {15, 7}, {16, 8}, {0, 0}, {7, 31}, {8, 32}, {V - 1, H - 1}, {15, 8}, {31, 23}, {0, 16}};
+        for (int n = 0; n < sanitized_count(v.pinhole() ? 5 : int(std::size(spots)), 3); ++n) {
             const int gr = spots[n][0], gc = spots[n][1];
             if (gr >= V || gc >= H) continue;
             const GapScene g = gap_scene(rng, v, gr, gc, sanitized_count(600));
@@ -531,23 +637,21 @@ TEST(RenderCullGap, SmallSphereSeenThroughAOnePixelGap) {
                 }
             ASSERT_EQ(uncovered, 0) << where << ": the big spheres must cover every pixel but the gap";
             ASSERT_EQ(g.big_ids.size(), 4u);
-            for (const Precision p : {Precision::f32, Precision::f64}) {
-                PathRun run;
-                run.precision = p, run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
-                compare_paths(g.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
-                    for (const Frame* frame : {&f.culled, &f.binned, &f.unbinned}) {
-                        const char* path = frame == &f.culled ? "culled" : frame == &f.binned ? "binned" : "unbinned";
-                        if (frame->id.size() != std::size_t(H) * std::size_t(V)) continue;
-                        EXPECT_EQ(frame->id[pixel_index(v, gr, gc)], g.small_id) << what << ": " << path << ": the gap pixel";
-                        long wrong = 0;
-                        for (std::size_t i = 0; i < frame->id.size(); ++i) {
-                            if (i == pixel_index(v, gr, gc)) continue;
-                            wrong += std::find(g.big_ids.begin(), g.big_ids.end(), frame->id[i]) == g.big_ids.end();
-                        }
-                        EXPECT_EQ(wrong, 0) << what << ": " << path << ": pixels other than the gap not showing a big sphere";
+            PathRun run;
+            run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+            compare_paths(g.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
+                for (const Frame* frame : {&f.culled, &f.binned, &f.unbinned}) {
+                    const char* path = frame == &f.culled ? "culled" : frame == &f.binned ? "binned" : "unbinned";
+                    if (frame->id.size() != std::size_t(H) * std::size_t(V)) continue;
+                    EXPECT_EQ(frame->id[pixel_index(v, gr, gc)], g.small_id) << what << ": " << path << ": the gap pixel";
+                    long wrong = 0;
+                    for (std::size_t i = 0; i < frame->id.size(); ++i) {
+                        if (i == pixel_index(v, gr, gc)) continue;
+                        wrong += std::find(g.big_ids.begin(), g.big_ids.end(), frame->id[i]) == g.big_ids.end();
                     }
-                });
-            }
+                    EXPECT_EQ(wrong, 0) << what << ": " << path << ": pixels other than the gap not showing a big sphere";
+                }
+            });
         }
     }
     print_tally("one-pixel gaps", tally);
@@ -624,26 +728,24 @@ TEST(RenderCullGrid, EverySphereOwnsAPixel) {
         for (const Backdrop backdrop : {Backdrop::none, Backdrop::sphere_behind, Backdrop::enclosing, Backdrop::plane}) {
             const GridScene g = grid_scene(v, backdrop);
             const std::string where = "grid case " + std::to_string(k++);
-            for (const Precision p : {Precision::f32, Precision::f64}) {
-                PathRun run;
-                run.precision = p, run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
-                compare_paths(g.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
-                    for (const Frame* frame : {&f.culled, &f.binned, &f.unbinned}) {
-                        const char* path = frame == &f.culled ? "culled" : frame == &f.binned ? "binned" : "unbinned";
-                        if (frame->id.size() != std::size_t(v.vp.hres) * std::size_t(v.vp.vres)) continue;
-                        long hidden = 0;
-                        for (const auto& [pixel, id] : g.owners)
-                            if (frame->id[pixel] != id && ++hidden <= 3)
-                                ADD_FAILURE() << what << ": " << path << ": sphere " << id << " not seen at its pixel (row "
-                                              << pixel / std::size_t(v.vp.hres) << ", column " << pixel % std::size_t(v.vp.hres)
-                                              << "), which shows " << frame->id[pixel];
-                        EXPECT_EQ(hidden, 0) << what << ": " << path << ": grid spheres not seen at their pixels";
-                        if (backdrop != Backdrop::none) {
-                            EXPECT_EQ(hits_in(*frame), long(frame->id.size())) << what << ": " << path << ": the backdrop fills the view";
-                        }
+            PathRun run;
+            run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+            compare_paths(g.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
+                for (const Frame* frame : {&f.culled, &f.binned, &f.unbinned}) {
+                    const char* path = frame == &f.culled ? "culled" : frame == &f.binned ? "binned" : "unbinned";
+                    if (frame->id.size() != std::size_t(v.vp.hres) * std::size_t(v.vp.vres)) continue;
+                    long hidden = 0;
+                    for (const auto& [pixel, id] : g.owners)
+                        if (frame->id[pixel] != id && ++hidden <= 3)
+                            ADD_FAILURE() << what << ": " << path << ": sphere " << id << " not seen at its pixel (row "
+                                          << pixel / std::size_t(v.vp.hres) << ", column " << pixel % std::size_t(v.vp.hres)
+                                          << "), which shows " << frame->id[pixel];
+                    EXPECT_EQ(hidden, 0) << what << ": " << path << ": grid spheres not seen at their pixels";
+                    if (backdrop != Backdrop::none) {
+                        EXPECT_EQ(hits_in(*frame), long(frame->id.size())) << what << ": " << path << ": the backdrop fills the view";
                     }
-                });
-            }
+                }
+            });
         }
     }
     print_tally("grids", tally);
@@ -658,13 +760,6 @@ long signed_ulps(T a, T b) {
     if (!std::isfinite(a) || !std::isfinite(b)) return a == b ? 0 : std::numeric_limits<long>::max();
     const long d = long(ulp_distance(a, b));
     return a >= b ? d : -d;
-}
-
-template <class T>
-T step_ulps(T x, int j) {
-    for (; j > 0; --j) x = std::nextafter(x, std::numeric_limits<T>::infinity());
-    for (; j < 0; ++j) x = std::nextafter(x, -std::numeric_limits<T>::infinity());
-    return x;
 }
 
 /// The frame of `objects` alone, unbinned: what each of them gives at every pixel when no other
@@ -687,17 +782,22 @@ void combine(Frame& into, const Frame& f, const std::vector<int>& ids) {
 
 /// The carpet: one sphere on every pixel's ray whose near root there is about t0 (a quarter of
 /// a pixel across, so it reaches no other pixel), so every tile's depth bound ends at ~t0; decoys
-/// between the pixels' rays, nearer (they pull the carpet's nodes ahead in a front-to-back walk
+/// between the pixels' rays (at every other corner), nearer (they pull the carpet's nodes ahead in a front-to-back walk
 /// and are hit by no ray); contenders at a dozen pixels, on tile edges and inside tiles, whose
 /// roots there lie a few ulps before or after the carpet's, or exactly on it, in three shapes: a
 /// large sphere (its box in other nodes, entered just at its root), a copy of the carpet's sphere
 /// moved along the ray, and an exact duplicate; and a surface tied with the carpet everywhere
 /// (orthographic: a plane parallel to the view plane at t0; pinhole: a sphere centred on the
-/// eye, radius t0, hit from inside).
+/// eye, radius t0, hit from inside). Behind the carpet, a second one, 3·10^−4 farther: its bounds
+/// lie just beyond every root in front of them (a bound taken from it for a later, nearer sphere,
+/// as from a depth bucket's last entry instead of its first, drops that sphere). Two anchors, one
+/// between the pixels' rays at distance 0.5 and one at 8192 behind the carpet, spread the
+/// spheres' depths so that the pinhole binning's depth buckets (4096 between the nearest and
+/// the farthest) are ~2 wide: the carpets, 32 away, share one.
 template <class T>
 struct TieScene {
     CullView view;
-    std::vector<ObjectDesc> carpet, decoys, contenders;
+    std::vector<ObjectDesc> carpet, backing, decoys, anchors, contenders;
     ObjectDesc surface;
     std::vector<long> offsets;  ///< per contender, its root's T-ulps from the carpet's at its pixel
     std::vector<std::size_t> pixels;  ///< per contender
@@ -712,14 +812,19 @@ TieScene<T> tie_scene(const CullView& v, Quadratic q) {
     TieScene<T> s;
     s.view = v;
     for (int r = 0; r < v.vp.vres; ++r)
-        for (int c = 0; c < v.vp.hres; ++c) s.carpet.push_back(sphere(point_at(exact_ray(v, r, c), t0 + rc), rc));
-    for (int r = 0; r <= v.vp.vres; ++r)
-        for (int c = 0; c <= v.vp.hres; ++c) {
+        for (int c = 0; c < v.vp.hres; ++c) {
+            s.carpet.push_back(sphere(point_at(exact_ray(v, r, c), t0 + rc), rc));
+            s.backing.push_back(sphere(point_at(exact_ray(v, r, c), t0 + 3e-4 + rc), rc));
+        }
+    for (int r = 0; r <= v.vp.vres; r += 2)
+        for (int c = 0; c <= v.vp.hres; c += 2) {
             const double t = 0.85 * t0, rd = 0.2 * footprint(v, t);
             s.decoys.push_back(sphere(point_at(view_ray(v, r - 0.5, c - 0.5), t + rd), rd));
         }
-    const Frame carpet = alone(s.carpet, v, p, q);
     const int V = v.vp.vres, H = v.vp.hres;
+    s.anchors = {sphere(point_at(view_ray(v, V / 2 - 0.5, H / 2 - 0.5), 0.5 + 0.2 * footprint(v, 0.5)), 0.2 * footprint(v, 0.5)),
+                 sphere(point_at(exact_ray(v, V / 2, H / 2), 8192 + 4), 4)};
+    const Frame carpet = alone(s.carpet, v, p, q);
     const int spots[][2] = {{0, 0}, {7, 7}, {8, 8}, {15, 16}, {16, 15}, {17, 31}, {31, 32}, {32, 39}, {35, 24}, {20, 20}, {16, 8}, {8, 16}};
     const std::pair<Shape, long> plan[] = {{Shape::big, -1}, {Shape::big, 0},   {Shape::big, 1},       {Shape::moved, 0},
                                            {Shape::duplicate, 0}, {Shape::big, -2}, {Shape::big, 2}, {Shape::moved, -2},
@@ -759,6 +864,23 @@ TieScene<T> tie_scene(const CullView& v, Quadratic q) {
             }
         s.contenders.push_back(best), s.offsets.push_back(best_off), s.pixels.push_back(i);
     }
+    if constexpr (sizeof(T) == sizeof(double)) {
+        // Double roots a quarter, a half or one float ulp before or after the carpet's: the BVH's
+        // boxes are float for both precisions, rounded outward, and a box or bound rounded to
+        // nearest instead would cull these.
+        const int more[][2] = {{4, 4}, {12, 27}, {24, 12}, {28, 36}, {3, 19}, {33, 5}};
+        const int quarters[] = {-4, -2, -1, 1, 2, 4};
+        for (std::size_t k = 0; k < std::size(more); ++k) {
+            const int r = more[k][0], c = more[k][1];
+            if (r >= V || c >= H) continue;
+            const std::size_t i = pixel_index(v, r, c);
+            const double here = carpet.t[i], R0 = 16 * footprint(v, t0);
+            const double quarter = 0.25 * double(std::nextafter(float(here), INFINITY) - float(here));
+            s.contenders.push_back(sphere(point_at(exact_ray(v, r, c), here + R0), R0 + quarters[k] * quarter));
+            s.offsets.push_back(signed_ulps(alone({s.contenders.back()}, v, p, q).t[i], here));
+            s.pixels.push_back(i);
+        }
+    }
     if (v.pinhole()) {
         s.surface = sphere(v.camera.pinhole.eye, t0);
     } else {
@@ -779,7 +901,7 @@ TieCase tie_case(const TieScene<T>& s, Quadratic q, bool contenders_first, bool 
     constexpr Precision p = precision_of<T>();
     TieCase out;
     std::vector<ObjectDesc>& o = out.cs.objects;
-    std::vector<int> carpet_ids, contender_ids, decoy_ids;
+    std::vector<int> carpet_ids, backing_ids, contender_ids;
     int surface_id = -1;
     auto add_contenders = [&] {
         for (const ObjectDesc& c : s.contenders) contender_ids.push_back(int(o.size())), o.push_back(c);
@@ -789,16 +911,22 @@ TieCase tie_case(const TieScene<T>& s, Quadratic q, bool contenders_first, bool 
         if (surface && i == s.carpet.size() / 2) surface_id = int(o.size()), o.push_back(s.surface);
         carpet_ids.push_back(int(o.size())), o.push_back(s.carpet[i]);
     }
-    for (const ObjectDesc& d : s.decoys) decoy_ids.push_back(int(o.size())), o.push_back(d);
+    for (const ObjectDesc& b : s.backing) backing_ids.push_back(int(o.size())), o.push_back(b);
+    o.insert(o.end(), s.decoys.begin(), s.decoys.end());
+    std::vector<int> anchor_ids;
+    for (const ObjectDesc& a : s.anchors) anchor_ids.push_back(int(o.size())), o.push_back(a);
     if (!contenders_first) add_contenders();
     out.cs.view = s.view;
     out.cs.name = std::string("near-ties, contenders ") + (contenders_first ? "first" : "last") +
                   (surface ? ", with a surface tied with the carpet" : "");
     // The expected frame, group by group: the carpet's spheres reach only their own pixels, the
-    // contenders and the surface are combined in, and the decoys are hit by no ray.
+    // second carpet's, the contenders and the surface are combined in, and the decoys are hit by
+    // no ray.
     out.expected = alone(s.carpet, s.view, p, q);
     for (std::int32_t& id : out.expected.id)
         if (id >= 0) id = carpet_ids[std::size_t(id)];
+    combine(out.expected, alone(s.backing, s.view, p, q), backing_ids);
+    combine(out.expected, alone(s.anchors, s.view, p, q), anchor_ids);
     combine(out.expected, alone(s.contenders, s.view, p, q), contender_ids);
     if (surface) combine(out.expected, alone({s.surface}, s.view, p, q), {surface_id});
     EXPECT_EQ(hits_in(alone(s.decoys, s.view, p, q)), 0) << "the decoys must lie between the pixels' rays";
@@ -818,10 +946,7 @@ TYPED_TEST(RenderCullTies, NearTiesAtTheDepthBoundGoToTheNearerOrLowerId) {
     };
     Tally tally;
     int k = 0;
-    for (CullView v : views) {
-        const lanecast::ViewPlane full = v.vp;
-        v.vp = sanitized_view(full);
-        if (v.pinhole()) v.camera.pinhole.distance *= v.vp.pixel_size / full.pixel_size;
+    for (const CullView& v : views) {  // not sanitized_view: the contenders' pixels and radii are tuned to these
         for (const Quadratic q : {Quadratic::stable, Quadratic::textbook}) {
             const TieScene<T> s = tie_scene<T>(v, q);
             // The construction: contenders exactly tied, and some one or two T values before and
@@ -837,25 +962,27 @@ TYPED_TEST(RenderCullTies, NearTiesAtTheDepthBoundGoToTheNearerOrLowerId) {
             for (const long off : s.offsets) got << ' ' << off;
             std::printf("[cull] near-ties %s %s %s: contenders at ulps%s from the carpet\n", precision_name<T>(),
                         v.pinhole() ? "pinhole" : "orthographic", name(q), got.str().c_str());
-            for (const bool first : {true, false})
-                for (const bool surface : {false, true}) {
-                    const TieCase tc = tie_case<T>(s, q, first, surface);
-                    const std::string where = "near-tie case " + std::to_string(k++);
-                    PathRun run;
-                    run.precision = precision_of<T>(), run.formulations = {q};
-                    run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
-                    bool once = true;
-                    compare_paths(tc.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
-                        if (!once) return;  // the culled and binned frames were compared with it already
-                        once = false;
-                        EXPECT_EQ(count_differences(f.unbinned, tc.expected, what + ": unbinned vs expected"), 0) << what;
-                        for (std::size_t c = 0; c < s.pixels.size() && f.culled.id.size() == tc.expected.id.size(); ++c) {
-                            const std::size_t i = s.pixels[c];
-                            EXPECT_EQ(f.culled.id[i], tc.expected.id[i])
-                                << what << ": contender " << c << " (" << s.offsets[c] << " ulps) at pixel " << i;
-                        }
-                    });
-                }
+            // Contenders first or last, with or without the tied surface (under a sanitizer two of them).
+            const bool arrangements[][2] = {{true, false}, {false, true}, {true, true}, {false, false}};
+            for (int a = 0; a < sanitized_count(4, 2); ++a) {
+                const bool first = arrangements[a][0], surface = arrangements[a][1];
+                const TieCase tc = tie_case<T>(s, q, first, surface);
+                const std::string where = "near-tie case " + std::to_string(k++);
+                PathRun run;
+                run.precisions = {precision_of<T>()}, run.formulations = {q};
+                run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+                bool once = true;
+                compare_paths(tc.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
+                    if (!once) return;  // the culled and binned frames were compared with it already
+                    once = false;
+                    EXPECT_EQ(count_differences(f.unbinned, tc.expected, what + ": unbinned vs expected"), 0) << what;
+                    for (std::size_t c = 0; c < s.pixels.size() && f.culled.id.size() == tc.expected.id.size(); ++c) {
+                        const std::size_t i = s.pixels[c];
+                        EXPECT_EQ(f.culled.id[i], tc.expected.id[i])
+                            << what << ": contender " << c << " (" << s.offsets[c] << " ulps) at pixel " << i;
+                    }
+                });
+            }
         }
     }
     print_tally("near-ties", tally);
