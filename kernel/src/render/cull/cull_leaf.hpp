@@ -134,7 +134,8 @@ void leaf_spheres(const CullView<T>& v, std::uint32_t first, int count, LeafSphe
             const B reach = r + B(T(40)) * u * (len + r) + B(T(4)) * u * ((xsimd::abs(f0) + xsimd::abs(f1)) + xsimd::abs(f2));
             const B low = ((len - r) - B(T(24)) * u * (len + r)) * (B(T(1)) - B(T(24)) * u);
             reach.store_aligned(ls.reach + s0);
-            xsimd::select(low < B(T(0)), -S::inf(), low).store_aligned(ls.lower + s0);
+            // Negative (around the eye), or NaN (|f|² overflowed): no bound.
+            xsimd::select(!(low >= B(T(0))), -S::inf(), low).store_aligned(ls.lower + s0);
         } else {
             const B reach = r + B(T(40)) * u * (((xsimd::abs(f0) + xsimd::abs(f1)) + r) + B(T(v.disk.window)));
             reach.store_aligned(ls.reach + s0);

@@ -71,6 +71,11 @@ inline void project_ortho(const BvhNode& n, const BoxProjection& p, int hres, in
     }
 }
 
+/// The gap between the eye (the origin of lo, hi) and child c's box along axis a.
+inline float gaps(const float (&lo)[3][kBvhWidth], const float (&hi)[3][kBvhWidth], int a, int c) noexcept {
+    return std::max(std::max(lo[a][c], -hi[a][c]), 0.0f);
+}
+
 /// Pinhole rays from the eye: each child's 8 corners projected to slopes u/depth, v/depth.
 inline void project_pinhole(const BvhNode& n, const BoxProjection& p, int hres, int vres, ChildRects& out) noexcept {
     constexpr float inf = std::numeric_limits<float>::infinity(), uf = 0x1p-24f;
@@ -80,7 +85,7 @@ inline void project_pinhole(const BvhNode& n, const BoxProjection& p, int hres, 
         for (int c = 0; c < kBvhWidth; ++c) {
             lo[a][c] = (n.box[a][c] - p.pad) - p.e[a], hi[a][c] = (n.box[a + 3][c] + p.pad) - p.e[a];
             reach[c] += std::max(std::fabs(lo[a][c]), std::fabs(hi[a][c]));
-            const float gap = std::max(std::max(lo[a][c], -hi[a][c]), 0.0f);
+            const float gap = gaps(lo, hi, a, c);
             dist2[c] += gap * gap;
         }
     float su0[kBvhWidth], su1[kBvhWidth], sv0[kBvhWidth], sv1[kBvhWidth], z0[kBvhWidth], z1[kBvhWidth];
@@ -102,7 +107,10 @@ inline void project_pinhole(const BvhNode& n, const BoxProjection& p, int hres, 
         if (!(n.box[0][c] <= n.box[3][c])) continue;  // an empty slot
         const float err = 4 * uf * reach[c];
         if (z1[c] < -err) continue;  // wholly behind the eye: every ray moves forward
-        out.near[c] = std::sqrt(dist2[c]) * (1 - 0x1p-20f);
+        // Beyond ~1.8e19 (double scenes) the squares overflow: the largest gap still bounds it.
+        const float dist = std::isinf(dist2[c]) ? std::max(std::max(gaps(lo, hi, 0, c), gaps(lo, hi, 1, c)), gaps(lo, hi, 2, c))
+                                                : std::sqrt(dist2[c]);
+        out.near[c] = dist * (1 - 0x1p-20f);
         float ulo = su0[c], uhi = su1[c], vlo = sv0[c], vhi = sv1[c], slack;
         if (z0[c] > 16 * err) {
             const float most = std::max(std::max(std::fabs(ulo), std::fabs(uhi)), std::max(std::fabs(vlo), std::fabs(vhi)));
