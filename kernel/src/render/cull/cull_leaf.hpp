@@ -25,34 +25,32 @@ struct LeafSpheres {
     unsigned valid;  ///< which entries are spheres (r² > 0: the padding sphere never is)
 };
 
-/// The leaf spheres that may hit some ray of vector j of tile k with a root not beyond the
-/// vector's bound, as bits: one vector test per W spheres (pinhole: the sphere, widened by its
-/// reach and by the test's own rounding, meets all four planes' half-spaces; orthographic: its
-/// centre lies within reach of the origins' rectangle).
+/// The leaf spheres that may hit some ray of a band of the region — `cols` true: the column
+/// band `shape` (col_shape), else the row band (row_shape) — and, for a row band, have a root
+/// bound not beyond `far`, as bits: one vector test per W spheres. Pinhole: the sphere, widened
+/// by its reach (which covers the test's own rounding), meets both planes' half-spaces;
+/// orthographic: its centre lies within reach of the origins' interval.
 template <class T, class Arch, bool Pinhole>
-unsigned leaf_mask(const LeafSpheres<T>& ls, int count, const CullRegion<T, Arch>& g, int k, int j) noexcept {
-    using R = CullRegion<T, Arch>;
+unsigned band_mask(const LeafSpheres<T>& ls, int count, const T* shape, bool cols, T far) noexcept {
     using S = Simd<T, Arch>;
     using B = typename S::B;
-    const T* cs = g.col_shape[(g.col_of(k, j) - g.tx0 * kCullTileCols) / R::BW];
-    const T* rs = g.row_shape[(g.row_of(k, j) - g.ty0 * kCullTileRows) / R::BH];
-    const B far(g.far_v[k][j]);
     unsigned out = 0;
     for (int s0 = 0; s0 < count; s0 += S::W) {
         const B f0 = B::load_aligned(ls.f0 + s0), f1 = B::load_aligned(ls.f1 + s0), f2 = B::load_aligned(ls.f2 + s0);
         const B reach = B::load_aligned(ls.reach + s0);
-        auto ok = B::load_aligned(ls.lower + s0) <= far;
+        auto ok = cols ? S::lanes(~0u, 0) : B::load_aligned(ls.lower + s0) <= B(far);
         if constexpr (Pinhole) {
-            for (const T* n : {cs, cs + 3, rs, rs + 3}) ok = ok & (((B(n[0]) * f0 + B(n[1]) * f1) + B(n[2]) * f2) <= reach);
+            for (const T* n : {shape, shape + 3}) ok = ok & (((B(n[0]) * f0 + B(n[1]) * f1) + B(n[2]) * f2) <= reach);
         } else {
-            ok = ok & (f0 - reach <= B(cs[1])) & (f0 + reach >= B(cs[0])) & (f1 - reach <= B(rs[1])) & (f1 + reach >= B(rs[0]));
+            const B at = cols ? f0 : f1;
+            ok = ok & (at - reach <= B(shape[1])) & (at + reach >= B(shape[0]));
         }
         out |= S::bits(ok) << s0;
     }
     return out & ls.valid;
 }
 
-/// Solves, for each vector of tile k, the leaf spheres leaf_mask gives it, nearest root first
+/// Solves, for each vector of tile k, the leaf spheres that pass both its bands' tests, nearest root first
 /// by no order at all (commit keeps the nearest t and, on a tie, the lower id), then renews the
 /// bounds. Returns the spheres solved for some vector.
 template <class T, class Arch, bool Pinhole>
@@ -62,11 +60,16 @@ unsigned solve_tile(const CullView<T>& v, const LeafSpheres<T>& ls, int count, C
     using B = typename S::B;
     using M = typename S::M;
     const B eps(v.epsilon);
+    // The column bands are shared by the tile's rows of vectors: tested once per tile.
+    unsigned cols[R::NSUB];
+    for (int c = 0; c < R::NSUB; ++c)
+        cols[c] = band_mask<T, Arch, Pinhole>(ls, count, g.col_shape[(g.col_of(k, c) - g.tx0 * kCullTileCols) / R::BW], true, T(0));
     unsigned any = 0;
     bool changed = false;
     for (int j = 0; j < R::TV; ++j) {
-        if (g.bits[k][j] == 0) continue;
-        const unsigned mask = leaf_mask<T, Arch, Pinhole>(ls, count, g, k, j);
+        if (g.bits[k][j] == 0 || cols[j % R::NSUB] == 0) continue;
+        const T* rows = g.row_shape[(g.row_of(k, j) - g.ty0 * kCullTileRows) / R::BH];
+        const unsigned mask = cols[j % R::NSUB] & band_mask<T, Arch, Pinhole>(ls, count, rows, false, g.far_v[k][j]);
         if (mask == 0) continue;
         any |= mask;
         const VectorRays<T, Arch>& vr = g.ray[k][j];
