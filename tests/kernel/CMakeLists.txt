@@ -42,7 +42,9 @@ lanecast_add_test(kernel_render_test
   render_support.cpp
   render_binning_test.cpp
   render_binning_threads_test.cpp
-  render_cull_test.cpp
+  render_cull_random_test.cpp
+  render_cull_cases_test.cpp
+  render_cull_ties_test.cpp
   render_oracle_test.cpp
   render_tracer_oracle_test.cpp
   render_figures_test.cpp
