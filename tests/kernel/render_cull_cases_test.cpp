@@ -105,7 +105,7 @@ TEST(RenderCullGap, SmallSphereSeenThroughAOnePixelGap) {
             ASSERT_EQ(uncovered, 0) << where << ": the big spheres must cover every pixel but the gap";
             ASSERT_EQ(g.big_ids.size(), 4u);
             PathRun run;
-            run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+            run.threads = kThreads[std::size_t(k) % kThreadCounts], run.reference_isa = std::size_t(k);
             compare_paths(g.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
                 for (const Frame* frame : {&f.culled, &f.binned, &f.unbinned}) {
                     const char* path = frame == &f.culled ? "culled" : frame == &f.binned ? "binned" : "unbinned";
@@ -196,7 +196,7 @@ TEST(RenderCullGrid, EverySphereOwnsAPixel) {
             const GridScene g = grid_scene(v, backdrop);
             const std::string where = "grid case " + std::to_string(k++);
             PathRun run;
-            run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+            run.threads = kThreads[std::size_t(k) % kThreadCounts], run.reference_isa = std::size_t(k);
             compare_paths(g.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
                 for (const Frame* frame : {&f.culled, &f.binned, &f.unbinned}) {
                     const char* path = frame == &f.culled ? "culled" : frame == &f.binned ? "binned" : "unbinned";
@@ -237,7 +237,7 @@ TEST(RenderCullMargins, ViewsFarFromTheOrigin) {
         const std::string where = "far case " + std::to_string(k++);
         for (const Precision p : {Precision::f32, Precision::f64}) {
             PathRun run;
-            run.precisions = {p}, run.formulations = {Quadratic::stable}, run.threads = kThreads[std::size_t(k) % 4];
+            run.precisions = {p}, run.formulations = {Quadratic::stable}, run.threads = kThreads[std::size_t(k) % kThreadCounts];
             run.reference_isa = std::size_t(k);
             compare_paths(cs, run, where, tally, [&](const PathFrames& fr, const std::string& what) {
                 if (p == Precision::f32) return;

@@ -265,7 +265,7 @@ void random_views(bool pinhole, const char* test) {
         const std::string where = "seed " + std::to_string(seed) + " case " + std::to_string(k);
         const long before = tally.differing;
         PathRun run;
-        run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+        run.threads = kThreads[std::size_t(k) % kThreadCounts], run.reference_isa = std::size_t(k);
         compare_paths(cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
             if (kind == Kind::nothing) {
                 EXPECT_EQ(hits_in(f.unbinned), 0) << what << ": the case must show nothing";
@@ -315,7 +315,7 @@ TEST(RenderCullRandom, OneSceneManyViews) {
         for (int pass = 0; pass < 2; ++pass)  // and the same views again, now with whatever the first pass left
             for (std::size_t k = 0; k < views.size(); ++k) {
                 const Precision p = (k / 2 + std::size_t(pass)) % 2 == 0 ? Precision::f32 : Precision::f64;
-                const int threads = (k + std::size_t(pass)) % configs.size() == ci ? kThreads[1 + (k + ci) % 3] : 1;
+                const int threads = (k + std::size_t(pass)) % configs.size() == ci ? kThreads[1 + (k + ci) % (kThreadCounts - 1)] : 1;
                 const std::string what = "seed " + std::to_string(seed) + " view " + std::to_string(k) + " pass " +
                                          std::to_string(pass) + " | " + view_label(views[k]) + " | " + precision_label(p) + " " +
                                          describe(c) + " | culled on " + std::to_string(threads) + " threads";

@@ -5,7 +5,7 @@
 // binning; binning off is the unbinned reference, every sphere for every pixel. All three give
 // the same id and the same t bits at every pixel: for both cameras, float and double, both
 // formulations (textbook scenes take other paths, with the same bits), every ISA this CPU runs
-// and 1, 2, 3 or 5 threads.
+// and 1, 2, 3, 5 or 7 threads.
 //
 // What the suites share (render_cull_random_test.cpp, render_cull_cases_test.cpp,
 // render_cull_ties_test.cpp): views of either camera and their labels, pixel rays in double (and
@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -37,7 +38,8 @@ using lanecast::Precision;
 using lanecast::Quadratic;
 using lanecast::Vec3;
 
-constexpr int kThreads[] = {1, 2, 3, 5};
+constexpr int kThreads[] = {1, 2, 3, 5, 7};
+constexpr std::size_t kThreadCounts = std::size(kThreads);
 
 inline const char* precision_label(Precision p) { return p == Precision::f32 ? "float" : "double"; }
 
@@ -211,7 +213,7 @@ void compare_paths(const CullCase& cs, const PathRun& run, const std::string& wh
         for (std::size_t pi = 0; pi < run.precisions.size(); ++pi) {
             const Precision p = run.precisions[pi];
             const std::size_t ref = (run.reference_isa + pi) % isas.size();
-            const int threads = kThreads[std::size_t(std::find(kThreads, kThreads + 4, run.threads) - kThreads + std::ptrdiff_t(pi)) % 4];
+            const int threads = kThreads[std::size_t(std::find(kThreads, kThreads + kThreadCounts, run.threads) - kThreads + std::ptrdiff_t(pi)) % kThreadCounts];
             const Frame unbinned = render_view(flat[ref], cs.view, p, false, 1);
             ASSERT_EQ(unbinned.id.size(), std::size_t(cs.view.vp.hres) * std::size_t(cs.view.vp.vres)) << head;
             tally.renders += 1, tally.pixels += long(unbinned.id.size()), tally.hits += hits_in(unbinned);

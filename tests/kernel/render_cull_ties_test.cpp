@@ -244,7 +244,7 @@ TYPED_TEST(RenderCullTies, NearTiesAtTheDepthBoundGoToTheNearerOrLowerId) {
                 const std::string where = "near-tie case " + std::to_string(k++);
                 PathRun run;
                 run.precisions = {precision_of<T>()}, run.formulations = {q};
-                run.threads = kThreads[std::size_t(k) % 4], run.reference_isa = std::size_t(k);
+                run.threads = kThreads[std::size_t(k) % kThreadCounts], run.reference_isa = std::size_t(k);
                 bool once = true;
                 compare_paths(tc.cs, run, where, tally, [&](const PathFrames& f, const std::string& what) {
                     if (!once) return;  // the culled and binned frames were compared with it already
