@@ -120,10 +120,11 @@ void render_hits_culled(const Scene::Impl& m, const ViewPlane& vp, const RenderO
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const std::size_t me = std::size_t(omp_get_thread_num());
-        CullCounters& n = w.counters[me];
+        CullCounters n;  // the thread's own: counted per node, so never in a line another thread writes
         void* const scratch = w.regions.data() + me * bytes;
 #pragma omp for schedule(dynamic, 1)
         for (int g = 0; g < regions; ++g) fn(v, g, scratch, n);
+        w.counters[me] = n;
     }
     if (opt.stats == nullptr) return;
     RenderStats& st = *opt.stats;
