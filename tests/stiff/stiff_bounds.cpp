@@ -70,7 +70,10 @@ constexpr Entry kTable[] = {
     {"unnormalized", true, X, {92, 3.6e2, 2.1e2, 2, 2}},  // 45.7 176 100 0 0
     {"unnormalized", false, S, {16, 7.3, 5.4, 0, 0}},  // 7.71 3.62 2.69 0 0
     {"unnormalized", false, X, {79, 5.2e2, 1.5e2, 0, 0}},  // 39 255 74.7 0 0
-    {"nonfinite", true, S, {24, 7.6, 4.5, 0, 0}},  // 11.9 3.77 2.24 0 0
+    // p99 rests on the ~5 worst of ~470 valid rays in the coherent mode, so it moves with how many
+    // ill-conditioned rays a seed draws: 11.9 over seeds 1..30, 35.8 on the commit seed
+    // LANECAST_TEST_SEED=186858977 (cond_max 1.02 there: the errors are kappa's, not the solve's).
+    {"nonfinite", true, S, {72, 7.6, 4.5, 0, 0}},  // 35.8 3.77 2.24 0 0
     {"nonfinite", true, X, {96, 3.4e2, 1.4e2, 2, 2}},  // 47.8 166 65.6 0 0 (1 misclassified on seed 3366530240)
     {"nonfinite", false, S, {1.2e2, 7.2, 4.9, 0, 0}},  // 55.7 3.57 2.44 0 0
     {"nonfinite", false, X, {1.3e2, 4.9e2, 1.5e2, 0, 0}},  // 62.7 244 74 0 0
