@@ -25,6 +25,7 @@ add_library(lanecast_kernel
   src/render/camera.cpp
   src/render/tracers.cpp
   src/render/display.cpp
+  src/render/tile_lists.cpp
   src/render/ortho/ortho_bins.cpp
   src/render/ortho/ortho_order.cpp
   src/render/ortho/ortho_render.cpp

@@ -4,8 +4,7 @@
 // take the coherent packet kernel row by row (their rounding admits no exact lower bound).
 #include "render/ortho/ortho_bins.hpp"
 #include "render/ortho/ortho_render.hpp"
-
-#include <omp.h>
+#include "render/tile_rows.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,8 +20,8 @@ template <class T>
 struct ViewWork {
     AlignedVector<T> xs, ys;     ///< eq. 3.10 origins per column / row, padded to whole tiles
     AlignedVector<T> fz, lower;  ///< unbinned only, per sphere: zw − cz and fz − r
-    BinScratch<T> scratch;
-    std::vector<TiledSpheres<T>> rows;  ///< per thread of the render: the tile row it is on
+    RowLists<T, OrthoColumns> lists;
+    std::vector<TileLists<T, OrthoColumns>> rows;  ///< per thread of the render: the tile row it is on
 };
 
 template <class T>
@@ -43,8 +42,8 @@ void view_spheres(ViewWork<T>& v, const SoaArrays<T>& a, const ViewPlane& vp) {
 
 template <class T>
 void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int threads, const HitTargets& out) {
-    // The calling thread's workspace; the parallel region below must use this reference (a
-    // thread_local named inside it would be each worker's own, empty, instance).
+    // The calling thread's workspace; the render loop must use this reference (a thread_local
+    // named inside its parallel region would be each worker's own, empty, instance).
     static thread_local ViewWork<T> workspace;
     ViewWork<T>& v = workspace;
     const SoaArrays<T>& a = m.soa<T>();
@@ -56,41 +55,19 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
         const FrontToBack<T>& f = m.ortho_order.get(a.cx.data(), a.cy.data(), a.cz.data(), a.r.data(), a.r2.data(), a.sid.data(), n);
         bin_rows(g, BinInput<T>{f.cx.data(), f.cy.data(), f.cz.data(), f.r.data(), f.r2.data(), f.id.data(), n, vp.pixel_size,
                                 vp.zw, vp.hres, vp.vres, a.view.epsilon},
-                 threads, v.scratch);
-        v.rows.resize(std::size_t(threads));
-        for (TiledSpheres<T>& t : v.rows) {
-            t.start.resize(std::size_t(g.nx) + 1);
-            for (auto* arr : {&t.cx, &t.cy, &t.fz, &t.r2, &t.lower, &t.id}) arr->resize(v.scratch.row_max);
-            t.row0.resize(v.scratch.row_max), t.row1.resize(v.scratch.row_max);
-        }
+                 threads, v.lists);
+        size_row_buffers(v.rows, v.lists, g.nx, threads);
     } else {
         view_spheres(v, a, vp);
     }
-    // Work items are whole rows of tiles: a thread's pixels are then whole image rows, and no
-    // cache line of the outputs is written by two threads (8-pixel-wide tiles would share them).
-#pragma omp parallel num_threads(threads) if (threads > 1)
-    {
-        OrthoTile<T> tl{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data(),
-                        nullptr, nullptr, a.view.spheres.n, a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(),
-                        vp.hres, vp.vres, 0, 0, 0, 0, out.t, out.id, out.palette8, out.rgb8};
-        TiledSpheres<T>* const tiled = binning ? &v.rows[std::size_t(omp_get_thread_num())] : nullptr;
-#pragma omp for schedule(dynamic, 1)
-        for (int ty = 0; ty < g.ny; ++ty) {
-            if (binning) fill_row(g, v.scratch, ty, *tiled);
-            for (int tx = 0; tx < g.nx; ++tx) {
-                tl.c0 = tx * kTileCols, tl.r0 = ty * kTileRows;
-                tl.w = std::min(kTileCols, vp.hres - tl.c0), tl.h = std::min(kTileRows, vp.vres - tl.r0);
-                if (binning) {
-                    const std::size_t e = tiled->start[std::size_t(tx)];
-                    tl.cx = tiled->cx.data() + e, tl.cy = tiled->cy.data() + e, tl.fz = tiled->fz.data() + e;
-                    tl.r2 = tiled->r2.data() + e, tl.lower = tiled->lower.data() + e, tl.id = tiled->id.data() + e;
-                    tl.row0 = tiled->row0.data() + e, tl.row1 = tiled->row1.data() + e;
-                    tl.ns = tiled->start[std::size_t(tx) + 1] - e;
-                }
-                k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0](tl);
-            }
-        }
-    }
+    // Unbinned, every tile tries all spheres in id order (columns in OrthoColumns order).
+    const OrthoTile<T> tile{{{a.cx.data(), a.cy.data(), v.fz.data(), a.r2.data(), v.lower.data(), a.sid.data()},
+                             nullptr, nullptr, n},
+                            a.view.planes, a.view.epsilon, T(vp.zw), v.xs.data(), v.ys.data(), vp.hres, vp.vres, 0, 0, 0, 0,
+                            out.t, out.id, out.palette8, out.rgb8};
+    render_tile_rows(tile, g, kTileRows, threads, binning ? &v.rows : nullptr,
+                     [&](int ty, TileLists<T, OrthoColumns>& row) { fill_row(g, v.lists, ty, row); },
+                     k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0]);
 }
 
 template <class T>

@@ -2,22 +2,24 @@
 // One screen tile of an orthographic render (rays o = (x, y, zw), d = (0, 0, −1)), as the
 // tile kernel sees it: the spheres that can reach the tile, gathered into the tile's own
 // SoA arrays in the order they must be tried, the planes, and where the answers go.
+#include "render/sphere_run.hpp"
 #include "scene/scene_view.hpp"
 
 #include <cstdint>
 
 namespace lanecast::detail {
 
+/// What the orthographic kernel reads per sphere (sphere_run.hpp): the centre's x and y; fz =
+/// zw − cz, the ray's z offset from the centre (shared by every pixel); r²; lower ≤ fz − r
+/// (rounded down to float when binned), below every root of the sphere; the encoded id.
+struct OrthoColumns {
+    enum : int { cx, cy, fz, r2, lower, id, count };
+};
+
 template <class T>
 struct OrthoTile {
-    // Spheres: binned, the tile's own run, front to back by `lower`; unbinned, all, by id.
-    const T *cx, *cy;
-    const T *fz;     ///< zw − cz: the ray's z offset from the centre (shared by every pixel)
-    const T *r2;
-    const T *lower;  ///< ≤ fz − r (rounded down to float when binned): no root of the sphere is lower
-    const T *id;
-    const std::int32_t *row0, *row1;  ///< binned: the pixel rows the sphere's disk can reach
-    std::size_t ns;
+    /// Binned, the tile's own run, front to back by `lower`; unbinned, all spheres, by id.
+    SphereRun<T, OrthoColumns> spheres;
     PlaneView<T> planes;
     T epsilon, zw;
     // Pixel origins x per column and y per row of the whole frame (eq. 3.10).

@@ -3,6 +3,7 @@
 // the eye and camera basis (every ray starts at the eye), the spheres that can reach the tile
 // with their eye-only terms hoisted once per view (f = e − c, |f|² − r²), the planes, and where
 // the answers go.
+#include "render/sphere_run.hpp"
 #include "render/tile_shape.hpp"
 #include "scene/scene_view.hpp"
 
@@ -14,16 +15,17 @@ namespace lanecast::detail {
 inline constexpr int kPinTileCols = kTileCols;
 inline constexpr int kPinTileRows = 8;
 
+/// What the pinhole kernel reads per sphere (sphere_run.hpp): f = e − c in T (fx, fy, fz: the
+/// same subtraction the packet solve makes); c = (fx² + fy² + fz²) − r², in T, in that order;
+/// r²; lower, binned only, below every root of the sphere; the encoded id.
+struct PinholeColumns {
+    enum : int { fx, fy, fz, c, r2, lower, id, count };
+};
+
 template <class T>
 struct PinholeTile {
-    // Spheres: binned, the tile's own run front to back by `lower`; unbinned, all, by id.
-    const T *fx, *fy, *fz;  ///< f = e − c in T (the same subtraction the packet solve makes)
-    const T *c;             ///< (fx² + fy² + fz²) − r², in T, in that order
-    const T *r2;
-    const T *lower;         ///< binned: no root of the entry's sphere is below this
-    const T *id;
-    const std::int32_t *row0, *row1;  ///< binned: the pixel rows the sphere's projection can reach
-    std::size_t ns;
+    /// Binned, the tile's own run, front to back by `lower`; unbinned, all spheres, by id.
+    SphereRun<T, PinholeColumns> spheres;
     PlaneView<T> planes;
     T epsilon;
     T ex, ey, ez;                   ///< the eye
