@@ -22,8 +22,11 @@ constexpr int kCoherentPackets = 300;  // 36,000 rays per direction kind, ~20k a
 // - (0, 0, −1), stable: the orthographic t = fz ∓ √Δ is accurate to the scale of its operands,
 //   not of t, so it is measured in ulp(|o − c| + r) of the winning sphere: max 2 [5.5].
 // - (0, 0, −1), textbook: d·d = 1 makes 1/(d·d) exact, so t equals the reference bit for bit.
-constexpr Bounds kOrthoStable{lanecast::bounds::kOrthoStable.max, lanecast::bounds::kOrthoStable.p999};
-constexpr Bounds kOrthoTextbook{lanecast::bounds::kOrthoTextbook.max, lanecast::bounds::kOrthoTextbook.p999};
+// The direction is fixed, so one sweep scene can put a whole band of its rays in the ambiguity
+// band (6.7–6.9 % excluded on LANECAST_TEST_SEED=1252793028, every ISA alike, no mismatch):
+// up to 10 % may be excluded here.
+constexpr Bounds kOrthoStable{lanecast::bounds::kOrthoStable.max, lanecast::bounds::kOrthoStable.p999, 0.1};
+constexpr Bounds kOrthoTextbook{lanecast::bounds::kOrthoTextbook.max, lanecast::bounds::kOrthoTextbook.p999, 0.1};
 
 template <class T>
 class EquivalenceCoherent : public ::testing::Test {};

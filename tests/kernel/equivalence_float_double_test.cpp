@@ -89,7 +89,9 @@ TEST(EquivalenceFloatDouble, FloatKernelMatchesDoubleReference) {
                 }
             });
             const bool stable = c.quadratic == lanecast::Quadratic::stable;
-            expect_within(tally, kRelative, std::string("float vs double ") + name(e) + " " + describe(c));
+            // The orthographic entry's fixed direction: up to 10 % excluded, as equivalence_coherent_test.cpp.
+            const Bounds b = e == Entry::ortho ? Bounds{kRelative.max, kRelative.p999, 0.1} : kRelative;
+            expect_within(tally, b, std::string("float vs double ") + name(e) + " " + describe(c));
             const double normalized_bound = stable ? kMaxNormalizedStable : kMaxNormalizedTextbook;
             lanecast::bounds::report_bound(std::string("float vs double normalized ") + name(e) + " " + describe(c),
                                            tally.max_normalized, normalized_bound);
