@@ -78,9 +78,10 @@ class CliSignal : public CliTest, public ::testing::WithParamInterface<int> {};
 TEST_P(CliSignal, MidRenderLeavesThePreviousOutput) {
     dir.write("out.png", "old picture");
     dir.write("hits.csv", "old hits");
-    // The outputs' temporary files exist from the start; the signal lands during the render.
+    // The outputs' temporary files exist from the start; the signal lands during the render
+    // (--repeat keeps it rendering: one 2000×2000 render can finish within the 0.3 s).
     // (timeout runs the tool in the foreground: a background job of sh would ignore SIGINT.)
-    const auto r = run("render --hres 2000 --vres 2000 -o out.png --hits hits.csv",
+    const auto r = run("render --hres 2000 --vres 2000 --repeat 1000 -o out.png --hits hits.csv",
                        "timeout --preserve-status -s " + std::string(sigabbrev_np(GetParam())) + " 0.3");
     EXPECT_EQ(r.status, 128 + GetParam()) << r.err;
     EXPECT_EQ(dir.entries(), (Names{"hits.csv", "out.png"}));
