@@ -85,7 +85,7 @@ template <class T, bool Pinhole>
 void band_shape(const CullView<T>& v, int c, int n, bool rows, T* out) noexcept {
     if constexpr (Pinhole) {
         const PinholeBasis<T>& b = v.basis;
-        const double d = v.cam.distance, mid = rows ? b.vc : b.hc;
+        const double d = v.distance, mid = rows ? b.vc : b.hc;
         const double lo = b.scale * ((c - 0.5) - mid), hi = b.scale * ((c + n - 0.5) - mid);
         const Vec3 &a = rows ? v.frame.v : v.frame.u, &w = v.frame.w;
         const double p[2][3] = {{d * a.x + lo * w.x, d * a.y + lo * w.y, d * a.z + lo * w.z},

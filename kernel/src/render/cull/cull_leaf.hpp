@@ -140,7 +140,7 @@ void leaf_spheres(const CullView<T>& v, std::uint32_t first, int count, LeafSphe
             // Negative (around the eye), or NaN (|f|² overflowed): no bound.
             xsimd::select(!(low >= B(T(0))), -S::inf(), low).store_aligned(ls.lower + s0);
         } else {
-            const B reach = r + B(T(40)) * u * (((xsimd::abs(f0) + xsimd::abs(f1)) + r) + B(T(v.disk.window)));
+            const B reach = r + B(T(40)) * u * (((xsimd::abs(f0) + xsimd::abs(f1)) + r) + B(T(v.window)));
             reach.store_aligned(ls.reach + s0);
             (f2 - r).store_aligned(ls.lower + s0);
         }

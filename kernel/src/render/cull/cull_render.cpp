@@ -1,6 +1,7 @@
 // The culled hit pass: the per-view constants of both cameras, then the regions on the render's
 // threads (docs/design.md §10, §13). Regions are independent — each walks the tree for its own
 // tiles — so the pixels and the counts are the same for any number of threads.
+#include "common/rounding.hpp"
 #include "render/cull/cull_render.hpp"
 #include "render/cull/cull_view.hpp"
 #include "render/render_kernels.hpp"
@@ -10,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 namespace lanecast::detail {
 
@@ -92,12 +92,12 @@ void render_hits_culled(const Scene::Impl& m, const ViewPlane& vp, const RenderO
     v.planes = a.view.planes, v.epsilon = a.view.epsilon;
     v.hres = vp.hres, v.vres = vp.vres;
     v.nx = (vp.hres + kCullTileCols - 1) / kCullTileCols, v.ny = (vp.vres + kCullTileRows - 1) / kCullTileRows;
-    v.cam = opt.camera.pinhole, v.vp = vp;
-    v.frame = pinhole ? pinhole_frame(v.cam) : Frame3{};
-    v.basis = pinhole ? pinhole_basis<T>(v.cam, vp) : PinholeBasis<T>{};
+    const PinholeCamera& cam = opt.camera.pinhole;
+    v.distance = cam.distance;
+    v.frame = pinhole ? pinhole_frame(cam) : Frame3{};
+    v.basis = pinhole ? pinhole_basis<T>(cam, vp) : PinholeBasis<T>{};
     v.zw = T(vp.zw);
-    v.disk = DiskView{1 / vp.pixel_size, std::numeric_limits<T>::epsilon(), vp.pixel_size * (vp.hres + vp.vres),
-                      0.5 * vp.hres - 0.5, 0.5 * vp.vres - 0.5, vp.hres, vp.vres};
+    v.window = vp.pixel_size * (vp.hres + vp.vres);
     v.box = box_projection<T>(m, vp, opt.camera, v.basis, v.frame);
     // Per column and row over whole tiles: the pinhole view-plane x, y (PinholeBasis), or the
     // orthographic origins (eq. 3.10, as ortho_render.cpp rounds them).

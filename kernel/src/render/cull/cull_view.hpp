@@ -5,7 +5,6 @@
 // translation units share nothing the linker could merge.
 #include "bvh/bvh.hpp"
 #include "render/hit_targets.hpp"
-#include "render/ortho/ortho_project.hpp"
 #include "render/pinhole/pinhole_basis.hpp"
 #include "scene/scene_view.hpp"
 
@@ -43,11 +42,10 @@ struct CullView {
     int nx, ny;        ///< tiles across and up (kCullTileCols × kCullTileRows)
     const T *xs, *ys;  ///< per column / row, padded to whole tiles: the orthographic origins, or the pinhole view-plane x, y
     T zw;              ///< orthographic
-    DiskView disk;     ///< orthographic: the sphere solve's pixel rectangle (ortho_project.hpp)
+    double window;     ///< orthographic: s(hres + vres), the extent of the origins (the binning's reach)
     PinholeBasis<T> basis;  ///< pinhole: the rays' eye and basis
-    Frame3 frame;           ///< pinhole: the basis in double, for sphere_pixels
-    PinholeCamera cam;
-    ViewPlane vp;
+    Frame3 frame;           ///< pinhole: the basis in double, for the frustum planes
+    double distance;        ///< pinhole: d
     BoxProjection box;
     HitTargets out;
     std::uint8_t* tested;  ///< when set: tested[k] = 1 for each sphere (leaf position k) solved

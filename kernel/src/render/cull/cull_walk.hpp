@@ -4,6 +4,7 @@
 // they reach, write the pixels.
 #include "bvh/bvh_stack.hpp"
 #include "render/cull/cull_leaf.hpp"
+#include "render/ortho/ortho_tile.hpp"
 
 #include <cstdint>
 #include <new>

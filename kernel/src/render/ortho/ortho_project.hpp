@@ -1,7 +1,7 @@
 #pragma once
 // Where a sphere can appear in an orthographic view (docs/design.md §10): the pixel rectangle of
-// its projected disk, widened for rounding. Shared by the per-view binning (ortho_bins.cpp) and
-// the culled render (render/cull/), so both list a sphere in exactly the same pixels.
+// its projected disk, widened for rounding, for the per-view binning (ortho_bins.cpp, and the
+// pinhole binning's tile rectangles). The culled render tests the same reach (render/cull/).
 #include "render/ortho/ortho_bins.hpp"
 
 #include <algorithm>

@@ -1,7 +1,8 @@
 #pragma once
 // Where a sphere can appear in a pinhole view, and how near (docs/design.md §13): the pixel
-// rectangle of its projection, widened for rounding, and a lower bound of its roots. Shared by
-// the per-view binning (pinhole_bins.cpp) and the culled render (render/cull/).
+// rectangle of its projection, widened for rounding, and a lower bound of its roots, for the
+// per-view binning (pinhole_bins.cpp). The culled render uses the same reach and bound, W
+// spheres at a time (render/cull/cull_leaf.hpp).
 #include "common/rounding.hpp"
 #include "render/ortho/ortho_project.hpp"
 #include "render/pinhole/pinhole_basis.hpp"
