@@ -39,11 +39,6 @@ struct CullRegion {
     unsigned bits[K][TV];
     T far_v[K][TV];  ///< per vector its farthest t
     T far[K];        ///< per tile the farthest of its vectors
-    /// Where the rays of each column group (BW columns) and row group (BH rows) of the region
-    /// run: pinhole, the inward unit normals of the two planes through the eye that bound them
-    /// (left, right; bottom, top); orthographic, the origins' x0, x1 (y0, y1).
-    static constexpr int kCols = kCullRegionTiles * kCullTileCols / BW, kRows = kCullRegionTiles * kCullTileRows / BH;
-    T col_shape[kCols][6], row_shape[kRows][6];
     int tx0, ty0, nx, ny;  ///< the first tile (frame tiles), and the tiles across and up
 
     /// The farthest bound over tiles [x0, x1] × [y0, y1] (region tiles).
@@ -51,6 +46,22 @@ struct CullRegion {
         T m = -std::numeric_limits<T>::infinity();
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) m = std::max(m, far[y * kCullRegionTiles + x]);
+        return m;
+    }
+    /// Vector (k, j) holding region pixel (x, y).
+    static void vector_at(int x, int y, int& k, int& j) noexcept {
+        k = (y / kCullTileRows) * kCullRegionTiles + x / kCullTileCols;
+        j = (y % kCullTileRows / BH) * NSUB + x % kCullTileCols / BW;
+    }
+    /// The farthest bound over the vectors that hold region pixels [c0, c1] × [r0, r1].
+    [[nodiscard]] T far_pixels(int c0, int c1, int r0, int r1) const noexcept {
+        T m = -std::numeric_limits<T>::infinity();
+        for (int y = r0 / BH * BH; y <= r1; y += BH)
+            for (int x = c0 / BW * BW; x <= c1; x += BW) {
+                int k, j;
+                vector_at(x, y, k, j);
+                m = std::max(m, far_v[k][j]);
+            }
         return m;
     }
     /// Renews vector j's bound (after its t changed); update_far then renews the tile's.
@@ -75,30 +86,6 @@ struct CullRegion {
     [[nodiscard]] int row_of(int k, int j) const noexcept { return (ty0 + k / kCullRegionTiles) * kCullTileRows + (j / NSUB) * BH; }
     [[nodiscard]] int col_of(int k, int j) const noexcept { return (tx0 + k % kCullRegionTiles) * kCullTileCols + (j % NSUB) * BW; }
 };
-
-/// Where the rays of `n` columns from column c (`rows` false) or `n` rows from row c (true) run
-/// (CullRegion::col_shape, row_shape). Pinhole: the view-plane band widened by half a pixel
-/// each side, whose edges through the eye bound the rays as pinhole_ray rounds them (culls()
-/// admits only views whose half pixel subtends more than 2^-16: far beyond the rays' few-u
-/// error in angle). Orthographic: the origins themselves.
-template <class T, bool Pinhole>
-void band_shape(const CullView<T>& v, int c, int n, bool rows, T* out) noexcept {
-    if constexpr (Pinhole) {
-        const PinholeBasis<T>& b = v.basis;
-        const double d = v.distance, mid = rows ? b.vc : b.hc;
-        const double lo = b.scale * ((c - 0.5) - mid), hi = b.scale * ((c + n - 0.5) - mid);
-        const Vec3 &a = rows ? v.frame.v : v.frame.u, &w = v.frame.w;
-        const double p[2][3] = {{d * a.x + lo * w.x, d * a.y + lo * w.y, d * a.z + lo * w.z},
-                                {-d * a.x - hi * w.x, -d * a.y - hi * w.y, -d * a.z - hi * w.z}};
-        for (int k = 0; k < 2; ++k) {
-            const double len = std::sqrt(p[k][0] * p[k][0] + p[k][1] * p[k][1] + p[k][2] * p[k][2]);
-            for (int e = 0; e < 3; ++e) out[3 * k + e] = T(p[k][e] / len);
-        }
-    } else {
-        const T* at = rows ? v.ys : v.xs;
-        out[0] = at[c], out[1] = at[c + n - 1];
-    }
-}
 
 /// The rays of tile k's vectors (lane l of vector j: pixel row row_of + l / BW, column col_of +
 /// l % BW), exactly as the binned tile kernels make them, and the planes' hits.

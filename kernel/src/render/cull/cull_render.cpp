@@ -98,6 +98,8 @@ void render_hits_culled(const Scene::Impl& m, const ViewPlane& vp, const RenderO
     v.basis = pinhole ? pinhole_basis<T>(cam, vp) : PinholeBasis<T>{};
     v.zw = T(vp.zw);
     v.window = vp.pixel_size * (vp.hres + vp.vres);
+    v.per = (pinhole ? cam.zoom : 1.0) / vp.pixel_size;
+    v.hc = 0.5 * vp.hres - 0.5, v.vc = 0.5 * vp.vres - 0.5;
     v.box = box_projection<T>(m, vp, opt.camera, v.basis, v.frame);
     // Per column and row over whole tiles: the pinhole view-plane x, y (PinholeBasis), or the
     // orthographic origins (eq. 3.10, as ortho_render.cpp rounds them).

@@ -43,6 +43,8 @@ struct CullView {
     const T *xs, *ys;  ///< per column / row, padded to whole tiles: the orthographic origins, or the pinhole view-plane x, y
     T zw;              ///< orthographic
     double window;     ///< orthographic: s(hres + vres), the extent of the origins (the binning's reach)
+    double per;        ///< pixels per unit of view-plane (pinhole: zoom / s) or origin (1 / s) coordinate
+    double hc, vc;     ///< hres/2 − 0.5 and vres/2 − 0.5: the centre's pixel coordinates
     PinholeBasis<T> basis;  ///< pinhole: the rays' eye and basis
     Frame3 frame;           ///< pinhole: the basis in double, for the frustum planes
     double distance;        ///< pinhole: d

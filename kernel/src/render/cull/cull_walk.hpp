@@ -6,6 +6,7 @@
 #include "render/cull/cull_leaf.hpp"
 #include "render/ortho/ortho_tile.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <new>
 #include <type_traits>
@@ -14,12 +15,14 @@ namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
 namespace {
 
-/// A pending child: the nearest root it can hold, the node or leaf it is, the tiles it reaches.
+/// A pending child: the nearest root it can hold, the node or leaf it is, the tiles it reaches
+/// and, for a leaf, its pixels (region pixels [c0, c1] × [r0, r1]).
 struct CullEntry {
     float t;
     std::uint32_t first;
     std::uint8_t count;  ///< 0: node `first`; else a leaf of `count` spheres from `first`
     TileSpan span;
+    std::uint16_t c0, c1, r0, r1;
 };
 
 /// Starts loading a child that was pushed: a node's 4 cache lines, or a leaf's 6 sphere arrays
@@ -40,13 +43,15 @@ inline void prefetch_child(const CullView<T>& v, std::uint32_t first, int count)
 template <class T, class Arch, bool Pinhole>
 void walk(const CullView<T>& v, CullRegion<T, Arch>& g, CullCounters& n) noexcept {
     BvhStack<CullEntry> stack;
-    stack.push({-std::numeric_limits<float>::infinity(), 0, 0, {0, std::uint8_t(g.nx - 1), 0, std::uint8_t(g.ny - 1)}});
+    stack.push({-std::numeric_limits<float>::infinity(), 0, 0, {0, std::uint8_t(g.nx - 1), 0, std::uint8_t(g.ny - 1)}, 0, 0, 0, 0});
     while (!stack.empty()) {
         const CullEntry e = stack.pop();
         if (T(e.t) > g.far_over(e.span.x0, e.span.x1, e.span.y0, e.span.y1)) continue;
         if (e.count > 0) {
+            // A leaf covers a few vectors of the tiles it reaches: their own bounds are nearer.
+            if (T(e.t) > g.far_pixels(e.c0, e.c1, e.r0, e.r1)) continue;
             ++n.leaves;
-            visit_leaf<T, Arch, Pinhole>(v, g, e.first, e.count, e.span, n);
+            visit_leaf<T, Arch, Pinhole>(v, g, e.first, e.count, n);
             continue;
         }
         ++n.nodes;
@@ -55,10 +60,13 @@ void walk(const CullView<T>& v, CullRegion<T, Arch>& g, CullCounters& n) noexcep
         if constexpr (Pinhole) project_pinhole(node, v.box, v.hres, v.vres, cr);
         else project_ortho(node, v.box, v.hres, v.vres, cr);
         const int base = stack.mark();
+        const int ox = g.tx0 * kCullTileCols, oy = g.ty0 * kCullTileRows, w = g.nx * kCullTileCols, h = g.ny * kCullTileRows;
+        const auto px = [](int p, int lo, int size) { return std::uint16_t(std::clamp(p - lo, 0, size - 1)); };
         for (const int c : set_bits(cr.valid)) {
             const TileSpan sp = span_of(g, cr.c0[c], cr.c1[c], cr.r0[c], cr.r1[c]);
             if (sp.x0 > sp.x1 || T(cr.near[c]) > g.far_over(sp.x0, sp.x1, sp.y0, sp.y1)) continue;
-            stack.push_by_distance(base, {cr.near[c], node.first[c], node.count[c], sp});
+            stack.push_by_distance(base, {cr.near[c], node.first[c], node.count[c], sp, px(cr.c0[c], ox, w),
+                                          px(cr.c1[c], ox, w), px(cr.r0[c], oy, h), px(cr.r1[c], oy, h)});
             prefetch_child(v, node.first[c], node.count[c]);
         }
     }
@@ -90,10 +98,6 @@ void cull_region(const CullView<T>& v, int region, void* scratch, CullCounters& 
     g.nx = std::min(kCullRegionTiles, v.nx - g.tx0), g.ny = std::min(kCullRegionTiles, v.ny - g.ty0);
     using R = CullRegion<T, Arch>;
     for (int k = 0; k < R::K; ++k) g.far[k] = -std::numeric_limits<T>::infinity();
-    for (int c = 0; c < g.nx * kCullTileCols / R::BW; ++c)
-        band_shape<T, Pinhole>(v, g.tx0 * kCullTileCols + c * R::BW, R::BW, false, g.col_shape[c]);
-    for (int r = 0; r < g.ny * kCullTileRows / R::BH; ++r)
-        band_shape<T, Pinhole>(v, g.ty0 * kCullTileRows + r * R::BH, R::BH, true, g.row_shape[r]);
     for (int y = 0; y < g.ny; ++y)
         for (int x = 0; x < g.nx; ++x) setup_tile<T, Arch, Pinhole, Planes>(v, g, y * kCullRegionTiles + x);
     walk<T, Arch, Pinhole>(v, g, n);
