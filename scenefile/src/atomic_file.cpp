@@ -109,6 +109,8 @@ Error AtomicFile::commit() {
     return failure(target_, "cannot write file", err);
 }
 
+void remove_pending_temps() noexcept { detail::remove_registered_temps(); }
+
 Error write_file_atomic(const std::string& path, std::string_view contents) {
     auto file = AtomicFile::create(path);
     if (!file) return file.error();

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 
@@ -27,12 +28,31 @@ static_assert(std::atomic<int>::is_always_lock_free);
 
 Slot g_slots[kSlots];
 
-constexpr int kCleanedSignals[] = {SIGINT, SIGTERM, SIGHUP};
+/// Every signal whose default action ends the process and that a handler can catch (signal(7)),
+/// besides the real-time ones (added at install). SIGKILL and SIGSTOP cannot be caught.
+constexpr int kFatalSignals[] = {SIGHUP,  SIGINT,  SIGQUIT,   SIGILL,  SIGTRAP, SIGABRT, SIGBUS,  SIGFPE,
+                                 SIGUSR1, SIGSEGV, SIGUSR2,   SIGPIPE, SIGALRM, SIGTERM, SIGSTKFLT,
+                                 SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGPOLL, SIGPWR,  SIGSYS};
 
-extern "C" void remove_temps_and_reraise(int sig) {
-    const int saved = errno;
+void unlink_live() noexcept {
     for (Slot& s : g_slots)
         if (s.state.load(std::memory_order_acquire) == kLive) ::unlink(s.path);
+}
+
+/// The kernel signals SIGXFSZ to the writer itself (SI_USER, its own pid) when a write passes
+/// RLIMIT_FSIZE; returning lets that write fail with EFBIG, reported as an error. Any other
+/// SIGXFSZ (from kill(1) or another process) ends the process like the other signals.
+bool is_file_size_limit(int sig, const siginfo_t* info) noexcept {
+    return sig == SIGXFSZ && info != nullptr && info->si_code == SI_USER && info->si_pid == ::getpid();
+}
+
+extern "C" void remove_temps_and_reraise(int sig, siginfo_t* info, void*) {
+    const int saved = errno;
+    if (is_file_size_limit(sig, info)) {
+        errno = saved;
+        return;
+    }
+    unlink_live();
     // Back to the default action, then re-raise: the process ends by `sig` as it would have
     // without us (exit status 128 + sig in a shell). sig is blocked while we run, so it is
     // delivered as soon as the handler returns.
@@ -44,21 +64,24 @@ extern "C" void remove_temps_and_reraise(int sig) {
     errno = saved;
 }
 
-void install_once() noexcept {
+extern "C" void remove_temps_at_exit() { unlink_live(); }
+
+void install(int sig, const struct sigaction& handler) noexcept {
     struct sigaction old {};
-    if (::sigaction(SIGXFSZ, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) {
-        struct sigaction ign {};
-        ign.sa_handler = SIG_IGN;
-        sigemptyset(&ign.sa_mask);
-        ::sigaction(SIGXFSZ, &ign, nullptr);
-    }
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_DFL && !(old.sa_flags & SA_SIGINFO))
+        ::sigaction(sig, &handler, nullptr);
+}
+
+void install_once() noexcept {
     struct sigaction handler {};
-    handler.sa_handler = remove_temps_and_reraise;
-    sigemptyset(&handler.sa_mask);
-    for (int sig : kCleanedSignals) sigaddset(&handler.sa_mask, sig);  // one cleanup at a time
-    for (int sig : kCleanedSignals)
-        if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_DFL && !(old.sa_flags & SA_SIGINFO))
-            ::sigaction(sig, &handler, nullptr);
+    handler.sa_sigaction = remove_temps_and_reraise;
+    handler.sa_flags = SA_SIGINFO | SA_RESTART;
+    sigfillset(&handler.sa_mask);  // one cleanup at a time, whichever signals arrive
+    for (int sig : kFatalSignals) install(sig, handler);
+    for (int sig = SIGRTMIN; sig <= SIGRTMAX; ++sig) install(sig, handler);
+    // exit() from anywhere (a library's fatal error, e.g. libgomp's) skips the destructors
+    // that would remove the files.
+    std::atexit(remove_temps_at_exit);
 }
 
 }  // namespace
@@ -67,6 +90,8 @@ void install_cleanup_handlers() noexcept {
     static std::once_flag once;
     std::call_once(once, install_once);
 }
+
+void remove_registered_temps() noexcept { unlink_live(); }
 
 int remember_temp(const char* path) noexcept {
     const std::size_t len = std::strlen(path);

@@ -5,12 +5,18 @@
 
 namespace lanecast::scenefile::detail {
 
-/// Once per process: SIGXFSZ is ignored (so a write past RLIMIT_FSIZE fails with EFBIG instead of
-/// killing the process), and SIGINT, SIGTERM and SIGHUP get a handler that unlinks every
-/// registered file, restores the default action and re-raises, so the process still ends by that
-/// signal. A signal whose disposition is not the default (a host's handler, or ignored) is left
-/// alone. Thread-safe.
+/// Once per process: every catchable signal whose default action ends the process (SIGHUP,
+/// SIGINT, SIGQUIT, SIGILL, SIGTRAP, SIGABRT, SIGBUS, SIGFPE, SIGUSR1, SIGSEGV, SIGUSR2, SIGPIPE,
+/// SIGALRM, SIGTERM, SIGSTKFLT, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGPOLL, SIGPWR, SIGSYS and
+/// SIGRTMIN..SIGRTMAX) gets a handler that unlinks every registered file, restores the default
+/// action and re-raises, so the process still ends by that signal; the SIGXFSZ the kernel sends
+/// for a write past RLIMIT_FSIZE is let through, so that write fails with EFBIG instead. A signal
+/// whose disposition is not the default (a host's handler, or ignored) is left alone. exit()
+/// removes the registered files too (atexit). Thread-safe.
 void install_cleanup_handlers() noexcept;
+
+/// Unlinks every registered file now (async-signal-safe): for a terminate handler.
+void remove_registered_temps() noexcept;
 
 /// Records `path` for removal by the handler. Returns the slot to pass to forget_temp, or -1 when
 /// the table is full or the path too long (the file is then removed only on normal paths).

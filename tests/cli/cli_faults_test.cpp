@@ -2,6 +2,7 @@
 // every failure is one line on stderr and exit status 2, earlier outputs survive unchanged and
 // no temporary file is left.
 #include "cli_run.hpp"
+#include "fatal_signals.hpp"
 #include "sanitized.hpp"
 
 #include <gtest/gtest.h>
@@ -16,9 +17,8 @@
 
 namespace {
 
-/// "INT", "TERM", "HUP": the parameter's name in the test's name.
-std::string signal_name(const ::testing::TestParamInfo<int>& p) { return sigabbrev_np(p.param); }
-
+using lanecast::testing::fatal_signals;
+using lanecast::testing::signal_name;
 using lanecast::testing::CliTest;
 using lanecast::testing::read_file;
 using Names = std::vector<std::string>;
@@ -80,17 +80,19 @@ TEST_P(CliSignal, MidRenderLeavesThePreviousOutput) {
     dir.write("hits.csv", "old hits");
     // The outputs' temporary files exist from the start; the signal lands during the render
     // (--repeat keeps it rendering: one 2000×2000 render can finish within the 0.3 s).
-    // (timeout runs the tool in the foreground: a background job of sh would ignore SIGINT.)
+    // (timeout runs the tool in the foreground: a background job of sh would ignore SIGINT.
+    // No core file: the signals that dump core would leave one in dir.)
     const auto r = run("render --hres 2000 --vres 2000 --repeat 1000 -o out.png --hits hits.csv",
-                       "timeout --preserve-status -s " + std::string(sigabbrev_np(GetParam())) + " 0.3");
+                       "prlimit --core=0 timeout --preserve-status -s " + std::to_string(GetParam()) + " 0.3");
     EXPECT_EQ(r.status, 128 + GetParam()) << r.err;
     EXPECT_EQ(dir.entries(), (Names{"hits.csv", "out.png"}));
     EXPECT_TRUE(read_file(dir.file("out.png")) == "old picture") << "out.png was changed";
     EXPECT_TRUE(read_file(dir.file("hits.csv")) == "old hits") << "hits.csv was changed";
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, CliSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP),
-                         signal_name);
+// Every catchable signal whose default action ends the process (signal(7)), sent by another
+// process: SIGXFSZ too (only the kernel's own, for a file-size limit, makes a write fail instead).
+INSTANTIATE_TEST_SUITE_P(Signals, CliSignal, ::testing::ValuesIn(fatal_signals()), signal_name);
 
 TEST_F(CliTest, RenderBeyondTheAddressSpaceLimitIsRefusedUpFront) {
     if (kSanitized) GTEST_SKIP() << "sanitizer runtimes reserve more address space than the limit";

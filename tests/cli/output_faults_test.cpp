@@ -4,11 +4,13 @@
 // (limits, user, signals), so the test process itself is unaffected.
 #include <scenefile/atomic_file.hpp>
 
+#include "fatal_signals.hpp"
 #include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -21,9 +23,8 @@
 
 namespace {
 
-/// "INT", "TERM", "HUP": the parameter's name in the test's name.
-std::string signal_name(const ::testing::TestParamInfo<int>& p) { return sigabbrev_np(p.param); }
-
+using lanecast::testing::fatal_signals;
+using lanecast::testing::signal_name;
 using lanecast::scenefile::AtomicFile;
 using lanecast::scenefile::write_file_atomic;
 using lanecast::testing::read_file;
@@ -49,6 +50,13 @@ bool fails_with(const std::string& path, std::size_t bytes, const std::string& w
     return err && err->rfind(path + ": ", 0) == 0 && err->find(why) != std::string::npos;
 }
 
+/// An AtomicFile for `path` holding half of a new file, flushed to its temporary file.
+lanecast::Expected<AtomicFile> half_written(const std::string& path) {
+    auto file = AtomicFile::create(path);
+    if (file) std::fputs("half of a new file", file->stream()), std::fflush(file->stream());
+    return file;
+}
+
 class SignalMidWrite : public ::testing::TestWithParam<int> {};
 
 TEST_P(SignalMidWrite, RemovesTheTemporaryAndEndsByThatSignal) {
@@ -56,10 +64,7 @@ TEST_P(SignalMidWrite, RemovesTheTemporaryAndEndsByThatSignal) {
     TempDir dir;
     const std::string path = dir.write("out.png", "old");
     const int status = in_child([&] {
-        auto file = AtomicFile::create(path);
-        if (!file) return false;
-        std::fputs("half of a new file", file->stream());
-        std::fflush(file->stream());
+        if (!half_written(path)) return false;
         ::raise(sig);
         return false;  // not reached: the signal ends the process
     });
@@ -69,8 +74,34 @@ TEST_P(SignalMidWrite, RemovesTheTemporaryAndEndsByThatSignal) {
     EXPECT_EQ(read_file(path), "old");
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, SignalMidWrite, ::testing::Values(SIGINT, SIGTERM, SIGHUP),
-                         signal_name);
+// Every catchable signal whose default action ends the process (signal(7)). raise() sends
+// SIGXFSZ as a user would (SI_TKILL): only the kernel's, for a file-size limit, is let through.
+INSTANTIATE_TEST_SUITE_P(Signals, SignalMidWrite, ::testing::ValuesIn(fatal_signals()), signal_name);
+
+TEST(OutputFaults, ExitMidWriteRemovesTheTemporary) {
+    TempDir dir;
+    const std::string path = dir.write("out.png", "old");
+    const int status = in_child([&] {
+        auto file = half_written(path);
+        if (!file) return false;
+        std::exit(3);  // as a library's fatal error does (libgomp's): no destructor runs
+    });
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3) << "wait status " << status;
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.png"});
+    EXPECT_EQ(read_file(path), "old");
+}
+
+TEST(OutputFaults, RemovePendingTempsLeavesOnlyTheTargets) {
+    TempDir dir;
+    const std::string path = dir.write("out.png", "old");
+    auto file = AtomicFile::create(path);
+    ASSERT_TRUE(file) << file.error();
+    EXPECT_EQ(dir.entries().size(), 2u);
+    lanecast::scenefile::remove_pending_temps();
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.png"});
+    EXPECT_TRUE(file.value().commit()) << "a commit after the cleanup must fail";
+    EXPECT_EQ(read_file(path), "old");
+}
 
 TEST(OutputFaults, FileSizeLimitFailsWithEfbigInsteadOfKillingTheProcess) {
     TempDir dir;

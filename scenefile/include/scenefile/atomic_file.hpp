@@ -15,10 +15,11 @@ namespace lanecast::scenefile {
 using Error = std::optional<std::string>;
 
 /// A temporary file "<target>.tmp-XXXXXX" that replaces `target` on commit() and is removed
-/// otherwise (on destruction without commit, e.g. when a later step failed). SIGINT, SIGTERM and
-/// SIGHUP remove it too (then end the process by that signal), and SIGXFSZ is ignored so a file-size
-/// limit makes the write fail instead of killing the process (docs/design.md §17): the process's
-/// first create() installs this when those signals have their default action. A target that
+/// otherwise (on destruction without commit, e.g. when a later step failed). Every catchable signal
+/// that would end the process (SIGINT, SIGTERM, SIGQUIT, SIGPIPE, SIGXCPU, SIGABRT, ...) removes it
+/// too, then ends the process by that signal, and so does exit(); the SIGXFSZ of a file-size limit
+/// makes the write fail instead of killing the process (docs/design.md §17): the process's first
+/// create() installs this for the signals that have their default action. A target that
 /// exists and is neither a regular file nor a directory (a device such as /dev/full, a FIFO) is
 /// written in place.
 class AtomicFile {
@@ -49,6 +50,11 @@ private:
     std::FILE* file_ = nullptr;
     int slot_ = -1;  ///< the temporary file's entry in the signal-cleanup table, or -1
 };
+
+/// Removes the temporary file of every AtomicFile neither committed nor destroyed yet; the
+/// objects stay valid (a later commit fails). Async-signal-safe: for fatal paths that skip
+/// destructors, such as a std::terminate handler.
+void remove_pending_temps() noexcept;
 
 /// Writes `contents` to `path` through an AtomicFile.
 [[nodiscard]] Error write_file_atomic(const std::string& path, std::string_view contents);
