@@ -14,6 +14,8 @@ add_library(lanecast_kernel
   src/common/version.cpp
   src/common/status.cpp
   src/common/memory_budget.cpp
+  src/common/threads.cpp
+  src/common/thread_team.cpp
   src/scene/scene_builder.cpp
   src/scene/scene.cpp
   src/isa/isa.cpp

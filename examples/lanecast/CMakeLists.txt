@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)
 
 add_executable(lanecast
   main.cpp
+  last_resort.cpp
   choices.cpp
   common_options.cpp
   render_command.cpp

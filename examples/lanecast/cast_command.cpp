@@ -3,10 +3,12 @@
 #include "choices.hpp"
 #include "commands.hpp"
 
+#include <lanecast/threads.hpp>
 #include <scenefile/npy.hpp>
 #include <scenefile/output.hpp>
 #include <scenefile/text_file.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -32,8 +34,7 @@ public:
                       ->check(CLI::IsMember({"csv", "npy"}));
         cmd.add_option("--query", query_, "nearest (id,t per ray) or occluded (1 or 0 per ray)")
             ->check(CLI::IsMember({"nearest", "occluded"}))->capture_default_str();
-        cmd.add_option("--threads", threads_, "worker threads (0 = all cores)")
-            ->check(CLI::Range(0, 256))->capture_default_str();
+        add_threads_option(cmd, threads_);
     }
 
     int run() const override {
@@ -61,10 +62,15 @@ public:
         auto out = scenefile::Output::open(output_);
         if (!out) return fail(out.error());
 
-        const int threads = threads_ > 0 ? threads_ : int(std::max(1u, std::thread::hardware_concurrency()));
-        const CastJob job{loaded->scene, query_ == "occluded" ? Query::occluded : Query::nearest, threads,
+        // All cores: as many workers as can be started; an explicit count: exactly that many.
+        const int cores = int(std::min(unsigned(kMaxThreads), std::max(1u, std::thread::hardware_concurrency())));
+        const Workers workers{threads_ > 0 ? threads_ : cores, threads_ > 0};
+        const CastJob job{loaded->scene, query_ == "occluded" ? Query::occluded : Query::nearest, workers,
                           in.get(), origin, out.value()};
         const auto err = npy ? cast_npy(job, *header) : cast_csv(job, to_precision(scene.precision));
+        // The pipeline's own errors name no file: a thread count, or the rays being read.
+        if (err && err->starts_with("cast: cannot start")) return fail("--threads " + std::to_string(threads_) + ": " + *err);
+        if (err && err->starts_with("cast: ")) return fail(origin + ": " + *err);
         if (err) return fail(*err);
         if (auto commit_err = out.value().commit()) return fail(*commit_err);
         return 0;

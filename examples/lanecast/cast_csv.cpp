@@ -5,6 +5,7 @@
 #include <scenefile/line_reader.hpp>
 #include <scenefile/rays_csv.hpp>
 
+#include <new>
 #include <vector>
 
 namespace lanecast::cli {
@@ -83,7 +84,14 @@ std::optional<std::string> run(const CastJob& job) {
         if (c.error) return c.error;
         return job.out.write(c.out.data(), c.out.size());
     };
-    return run_ordered<CsvChunk<T>>(job.threads, read, [&](CsvChunk<T>& c) { process(job, c); }, write);
+    auto cast = [&](CsvChunk<T>& c) {
+        try {
+            process(job, c);
+        } catch (const std::bad_alloc&) {
+            c.error = job.origin + ": line " + std::to_string(c.first_line) + ": out of memory casting the rays from here";
+        }
+    };
+    return run_ordered<CsvChunk<T>>(job.workers, read, cast, write);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 /// A `cast` run once its inputs are open: the formats stream rays through the kernel in
 /// chunks over worker threads, answers written in input order (docs/design.md §11, §15).
 #include "cast_kernel.hpp"
+#include "ordered_pipeline.hpp"
 
 #include <lanecast/render.hpp>
 #include <lanecast/scene.hpp>
@@ -19,7 +20,7 @@ namespace lanecast::cli {
 struct CastJob {
     const Scene& scene;
     Query query;
-    int threads;                 ///< workers (>= 1)
+    Workers workers;             ///< how many threads cast, and whether fewer will do
     std::FILE* in;               ///< the rays, positioned at their first byte
     std::string origin;          ///< the rays' name in messages (path or "<stdin>")
     scenefile::Output& out;      ///< answers go here (committed by the caller on success)

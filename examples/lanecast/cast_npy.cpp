@@ -4,6 +4,7 @@
 #include "ordered_pipeline.hpp"
 
 #include <cstring>
+#include <new>
 #include <vector>
 
 namespace lanecast::cli {
@@ -61,7 +62,14 @@ std::optional<std::string> run(const CastJob& job, const scenefile::NpyRays& hea
             return true;
         }
         c.count = std::min(remaining, kChunkRays);
-        c.rows.resize(c.count * header.columns);
+        try {
+            c.rows.resize(c.count * header.columns);
+        } catch (const std::bad_alloc&) {
+            finished = true;
+            c.error = job.origin + ": out of memory reading rays " + std::to_string(done) + ".." +
+                      std::to_string(done + c.count - 1);
+            return true;
+        }
         const std::size_t got = std::fread(c.rows.data(), sizeof(T) * header.columns, c.count, job.in);
         done += got, remaining -= c.count;
         if (got != c.count) {
@@ -75,7 +83,14 @@ std::optional<std::string> run(const CastJob& job, const scenefile::NpyRays& hea
         if (c.error) return c.error;
         return job.out.write(c.out.data(), c.out.size());
     };
-    return run_ordered<NpyChunk<T>>(job.threads, read, [&](NpyChunk<T>& c) { process(job, header.columns, c); }, write);
+    auto cast = [&](NpyChunk<T>& c) {
+        try {
+            process(job, header.columns, c);
+        } catch (const std::bad_alloc&) {
+            c.error = job.origin + ": out of memory casting a block of " + std::to_string(c.count) + " rays";
+        }
+    };
+    return run_ordered<NpyChunk<T>>(job.workers, read, cast, write);
 }
 
 }  // namespace

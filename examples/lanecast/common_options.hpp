@@ -16,6 +16,10 @@ inline constexpr int kExitError = 2;
 /// Prints "lanecast: MESSAGE" (newlines flattened to spaces) on stderr; returns kExitError.
 int fail(std::string message);
 
+/// --threads for `render` and `cast`: 0 (all cores) to lanecast::kMaxThreads, checked by
+/// lanecast::check_threads as the library and the Python module check theirs.
+void add_threads_option(CLI::App& cmd, int& threads);
+
 /// --scene, --precision, --quadratic, --isa, --max-scene-bytes, --max-scene-objects.
 struct SceneOptions {
     std::string scene = "chapter3-opener";
@@ -34,7 +38,8 @@ struct LoadedScene {
     Scene scene;
 };
 
-/// Loads (a file or a built-in) and builds; errors name the file and object.
+/// Loads (a file or a built-in) and builds; errors name the file and object, running out of
+/// memory included ("s.json: out of memory reading the scene").
 [[nodiscard]] Expected<LoadedScene> load_and_build(const SceneOptions& options);
 
 }  // namespace lanecast::cli

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <new>
 #include <optional>
 
 namespace lanecast::cli {
@@ -49,8 +50,7 @@ public:
             ->check(CLI::IsMember(tracer_names()))->capture_default_str();
         cmd.add_option("--tone", tone_, "tone mapping: max-to-one or clamp")
             ->check(CLI::IsMember(tone_names()))->capture_default_str();
-        cmd.add_option("--threads", threads_, "worker threads (0 = all cores)")
-            ->check(CLI::Range(0, 4096))->capture_default_str();
+        add_threads_option(cmd, threads_);
         cmd.add_option("--hres", view_.hres, "override the view plane's columns")->check(CLI::Range(1, kMaxResolution));
         cmd.add_option("--vres", view_.vres, "override the view plane's rows")->check(CLI::Range(1, kMaxResolution));
         cmd.add_option("--pixel-size", view_.pixel_size, "override the pixel size")->check(positive_finite());
@@ -83,6 +83,7 @@ public:
         options.camera = *camera;
         // The kernel's messages start with what they are about: name that thing's sources.
         auto source_for = [&](const std::string& message) {
+            if (message.starts_with("render: cannot start")) return "--threads " + std::to_string(threads_);
             return message.starts_with("camera") ? source_of(desc.origin, camera_changed) : rv.source();
         };
         // Create every output first: an unwritable directory fails before any work, and
@@ -111,11 +112,20 @@ public:
             }
             best = std::min(best, seconds_since(start));
         }
-        if (hits) image = display(frame, view.gamma, tone, threads_);
+        try {
+            if (hits) image = display(frame, view.gamma, tone, threads_);
+        } catch (const std::bad_alloc&) {
+            return fail(png->name() + ": out of memory mapping the frame to an image");
+        }
 
         if (auto err = scenefile::write_png(png->stream(), image, png->name())) return fail(*err);
         if (hits) {
-            const std::string text = scenefile::format_hits(frame.id, frame.t);
+            std::string text;
+            try {
+                text = scenefile::format_hits(frame.id, frame.t);
+            } catch (const std::bad_alloc&) {
+                return fail(hits->name() + ": out of memory formatting the hits");
+            }
             if (auto err = hits->write(text.data(), text.size())) return fail(*err);
             if (auto err = hits->commit()) return fail(*err);
         }

@@ -1,6 +1,8 @@
-// The Python module `lanecast` (docs/design.md §16): Scene, load_scene, render, version.
+// The Python module `lanecast` (docs/design.md §16): Scene, load_scene, render, version, MAX_THREADS.
 #include "py_scene.hpp"
 #include "render_binding.hpp"
+
+#include <lanecast/threads.hpp>
 
 #include <pybind11/pybind11.h>
 
@@ -12,6 +14,8 @@ PYBIND11_MODULE(lanecast, m) {
     m.doc() = "lanecast: SIMD ray casting of spheres and planes on numpy arrays";
     m.attr("version") = LANECAST_VERSION;
     m.attr("__version__") = LANECAST_VERSION;
+    // The largest threads= any call accepts (lanecast::kMaxThreads, docs/design.md §17).
+    m.attr("MAX_THREADS") = lanecast::kMaxThreads;
     lanecast::python::bind_scene(m);
     m.def("load_scene", &lanecast::python::scene_from_file, "path"_a, "quadratic"_a = "stable",
           "precisions"_a = "both",

@@ -5,6 +5,8 @@
 #include "py_scene.hpp"
 #include "ray_inputs.hpp"
 
+#include <lanecast/threads.hpp>
+
 #include <pybind11/numpy.h>
 
 #include <string>
@@ -21,8 +23,9 @@ template <class T>
     throw py::value_error(std::string(argument) + to_string(status));
 }
 
+/// The count, validated as the library's RenderOptions::threads is (check_threads).
 unsigned thread_count(int threads) {
-    if (threads < 0) throw py::value_error("threads: expected 0 (all cores) or a positive count, got " + std::to_string(threads));
+    if (std::string why = check_threads(threads); !why.empty()) throw py::value_error(why);
     return static_cast<unsigned>(threads);
 }
 

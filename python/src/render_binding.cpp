@@ -52,7 +52,7 @@ py::array_t<std::uint8_t> render_array(const PyScene& self, std::optional<int> h
     view.pixel_size = pixel_size.value_or(view.pixel_size);
     view.gamma = gamma.value_or(view.gamma);
     view.zw = zw.value_or(view.zw);
-    if (threads < 0) throw py::value_error("threads: expected 0 (all cores) or a positive count");
+    if (std::string why = check_threads(threads); !why.empty()) throw py::value_error(why);
     RenderOptions options;
     options.precision = to_precision(precision);
     options.tracer = to_tracer(tracer);
@@ -68,9 +68,13 @@ py::array_t<std::uint8_t> render_array(const PyScene& self, std::optional<int> h
         status = render_image(image, self.scene, view, options, tone_map);
     }
     if (status != Status::ok) {
-        // render() checks the same admission rules first and says what is wrong.
+        // render() checks the same admission rules first and says what is wrong. Memory, or
+        // threads, that cannot be had is a MemoryError; a bad argument a ValueError.
         const auto failed = render(self.scene, view, options);
-        throw py::value_error(failed ? std::string(to_string(status)) : failed.error());
+        const std::string why = failed ? std::string(to_string(status)) : failed.error();
+        if (status != Status::out_of_memory) throw py::value_error(why);
+        PyErr_SetString(PyExc_MemoryError, why.c_str());
+        throw py::error_already_set();
     }
     py::array_t<std::uint8_t> out({py::ssize_t{image.height}, py::ssize_t{image.width}, py::ssize_t{3}});
     std::memcpy(out.mutable_data(), image.rgb.data(), image.rgb.size());
@@ -88,7 +92,8 @@ void bind_render(py::module_& m) {
           R"(Renders the scene through its view plane (the scene file's, else 200x200, pixel size 1,
 gamma 1, zw 100; each keyword overrides one field) to an (vres, hres, 3) uint8 array, rows top to
 bottom as `lanecast render` writes its PNG. tracer: "colour", "depth", "normal" or "id"; tone:
-"max-to-one" or "clamp"; threads: 0 = all cores. camera: None (the orthographic view plane) or a
+"max-to-one" or "clamp"; threads: 0 = all cores (those that can be started), else exactly that
+many, at most lanecast.MAX_THREADS (ValueError beyond; MemoryError when they cannot be started). camera: None (the orthographic view plane) or a
 pinhole camera dict(eye=(0, 0, 500), look_at=(0, 0, 0), up=(0, 1, 0), distance=400, zoom=1), any
 key omitted taking that default. The GIL is released while rendering.)");
 }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <new>
 
 namespace lanecast::scenefile {
 
@@ -10,7 +12,7 @@ namespace {
 constexpr std::size_t kMaxLine = std::size_t(64) << 20;
 }  // namespace
 
-bool LineReader::next(std::string& text, std::size_t& first_line, std::optional<std::string>& error) {
+bool LineReader::next(std::string& text, std::size_t& first_line, std::optional<std::string>& error) try {
     if (done_) return false;
     text.assign(carry_);
     carry_.clear();
@@ -42,6 +44,16 @@ bool LineReader::next(std::string& text, std::size_t& first_line, std::optional<
     }
     first_line = line_;
     line_ += static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    return true;
+} catch (const std::bad_alloc&) {
+    // The block's memory goes first, so that the message can be built.
+    const std::size_t held = text.size();
+    std::string().swap(text);
+    std::string().swap(carry_);
+    done_ = true;
+    char mib[32];
+    std::snprintf(mib, sizeof mib, "%.1f MiB", double(held) / double(1 << 20));
+    error = origin_ + ": line " + std::to_string(line_) + ": out of memory reading a line (" + mib + " read)";
     return true;
 }
 

@@ -33,6 +33,8 @@ if(TARGET lanecast)
     cli_query_test.cpp
     npy_bytes.cpp
     cli_faults_test.cpp
+    cli_fatal_paths_test.cpp
+    cli_threads_test.cpp
     cli_version_test.cpp
     cli_run.cpp
     temp_dir.cpp

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,15 @@ protected:
     /// e.g. "prlimit --fsize=2000".
     RunResult run(const std::string& args, const std::string& prefix = "") const;
 
+    /// Runs `PREFIX lanecast ARGS | READER` in dir: `status` is the tool's own (as with run(),
+    /// 128 + N when a signal N ended it), `out` what READER printed.
+    RunResult run_piped(const std::string& args, const std::string& reader, const std::string& prefix = "") const;
+
+    /// Writes `contents` to dir/name: an earlier output that a failed run must leave as it was.
+    void keep(const std::string& name, const std::string& contents);
+    /// Expects dir to hold exactly the kept files, unchanged, and `others` (sorted names).
+    void expect_kept(const std::vector<std::string>& others = {}) const;
+
     /// The lines of `text` without their newlines.
     static std::vector<std::string> lines(const std::string& text);
 
@@ -33,6 +43,7 @@ protected:
 
 private:
     TempDir capture_;
+    std::map<std::string, std::string> kept_;
 };
 
 }  // namespace lanecast::testing

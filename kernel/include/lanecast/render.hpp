@@ -3,6 +3,7 @@
 /// Views and their renders: the chapter's view plane, the orthographic and pinhole cameras, the
 /// tracers and the display pipeline (docs/design.md §10, §13).
 #include <lanecast/scene.hpp>
+#include <lanecast/threads.hpp>
 
 #include <cstdint>
 #include <string>
@@ -68,7 +69,7 @@ struct RenderStats {
 struct RenderOptions {
     Precision precision = Precision::f32;
     Tracer tracer = Tracer::colour;
-    int threads = 0;       ///< 0 = all cores
+    int threads = 0;       ///< 0 = all cores that can be started, else exactly this many (see kMaxThreads)
     bool binning = true;   ///< cull by screen tiles, through the BVH at scale (same answers, faster)
     Camera camera{};       ///< orthographic by default
     RenderStats* stats = nullptr;  ///< when set, overwritten with the hit pass's counts
@@ -105,15 +106,19 @@ struct Image8 {
 enum class RenderOutput { frame, image };
 
 /// Whether a render can run, checked before anything is allocated (docs/design.md §17): the
-/// view and options are validated as render() does, then the bytes the call would allocate —
+/// view and options are validated as render() does (threads by check_threads), then the bytes the call would allocate —
 /// the Frame (24 bytes a pixel) and/or the image (3 bytes a pixel) plus the hit pass's workspace —
 /// are compared with the memory available to the process: the tightest of RLIMIT_AS (less the
 /// address space in use, and less 72 MiB per worker thread for its stack and malloc arena),
 /// RLIMIT_DATA, the cgroup's memory.max and MemAvailable, less 32 MiB. Requests of 64 MiB or
 /// less are not compared. Returns the estimate, or a one-line message naming the request and its
 /// needs, e.g. "render 12000x12000 (depth tracer, float): needs 3296.0 MiB (...) but 612.4 MiB is
-/// available (RLIMIT_AS)". Every render entry runs this check; an allocation that fails all the
-/// same is reported as Status::out_of_memory, never as an exception.
+/// available (RLIMIT_AS)". Last, the render's threads are started and ended (where RLIMIT_NPROC
+/// can refuse one): with threads = 0 the render uses those that could be started, with an explicit
+/// count it fails unless all could be ("render: cannot start 4 threads (1 could be started):
+/// Resource temporarily unavailable", ErrorCode::out_of_memory). Every render entry runs this
+/// check; an allocation that fails all the same is reported as Status::out_of_memory, never as an
+/// exception.
 [[nodiscard]] LANECAST_API Expected<std::size_t> check_render(const Scene& scene, const ViewPlane& vp,
                                                               const RenderOptions& opt = {},
                                                               RenderOutput out = RenderOutput::frame);
@@ -124,8 +129,8 @@ enum class RenderOutput { frame, image };
 /// unsupported precision or buffers beyond the memory available (see check_render).
 /// render_into and render_image return Status::invalid_argument, unsupported_precision or
 /// out_of_memory then. Codes: invalid_view, beyond_float_range (float origins: render in
-/// double), invalid_camera, invalid_argument (threads < 0), unsupported_precision,
-/// out_of_memory. Never throws.
+/// double), invalid_camera, invalid_argument (threads outside 0..kMaxThreads), unsupported_precision,
+/// out_of_memory (also: threads that cannot be started). Never throws.
 [[nodiscard]] LANECAST_API Expected<Frame> render(const Scene& scene, const ViewPlane& vp,
                                      const RenderOptions& opt = {});
 
@@ -142,7 +147,8 @@ enum class RenderOutput { frame, image };
 
 /// Tone map, gamma (when != 1), then c ↦ (int)(255 c) per component; rows flipped to top first.
 /// `threads` map rows in parallel (0 = all cores, as RenderOptions::threads; a negative count
-/// is one thread); the bytes are the same for any count.
+/// is one thread, one above kMaxThreads is kMaxThreads, and threads that cannot be started are
+/// left out); the bytes are the same for any count.
 [[nodiscard]] LANECAST_API Image8 display(const Frame& frame, double gamma, ToneMap tone = ToneMap::max_to_one,
                                           int threads = 1);
 

@@ -17,7 +17,7 @@ enum class Status {
     unsupported_precision,  ///< the scene was not built for this precision (see SceneBuilder::build)
     size_mismatch,          ///< stream input and output spans differ in length
     invalid_argument,       ///< e.g. a view plane with hres <= 0
-    out_of_memory,          ///< the buffers would exceed the memory available (see check_render), or an allocation failed; outputs untouched or cleared
+    out_of_memory,          ///< the buffers would exceed the memory available (see check_render), an allocation failed, or the threads asked for cannot be started; outputs untouched or cleared
 };
 
 /// A short English description of `s`, e.g. "scene not built for float queries".
@@ -35,7 +35,7 @@ enum class ErrorCode {
     invalid_camera,         ///< a camera the view cannot use (docs/design.md §13)
     unsupported_isa,        ///< the forced ISA (or LANECAST_ISA) is unknown or not on this CPU
     unsupported_precision,  ///< the scene was not built for the precision asked for
-    out_of_memory,          ///< an allocation failed (std::bad_alloc caught at the library boundary)
+    out_of_memory,          ///< an allocation failed (std::bad_alloc caught at the library boundary), or a render's threads cannot be started
     other,                  ///< a failure made without a code (host-side uses of Expected)
 };
 

@@ -1,5 +1,6 @@
 // The display pipeline of sec. 3.8: tone mapping, gamma correction, integer mapping.
 #include "render/display_map.hpp"
+#include "common/thread_team.hpp"
 
 #include <algorithm>
 #include <array>
@@ -59,10 +60,12 @@ Image8 display(const Frame& f, double gamma, ToneMap tone, int threads) {
     const int width = f.hres, rows = width > 0 ? f.vres : 0;
     const Color* rgb = f.rgb.data();
     std::uint8_t* out = img.rgb.data();
-    const int team = threads == 0 ? omp_get_num_procs() : std::max(threads, 1);
+    const int wanted = threads == 0 ? omp_get_num_procs() : std::clamp(threads, 1, kMaxThreads);
+    // Only the threads that can be started (display never fails: it maps on fewer).
+    const int team = wanted > 1 && img.rgb.size() >= kParallelDisplayFrom ? detail::probe_team(wanted).threads : 1;
     // Rows are independent. Flat-coloured images are runs of equal colours: each row maps a
     // colour once per run, starting its own run, so the bytes do not depend on the split.
-#pragma omp parallel for schedule(static) num_threads(team) if (team > 1 && img.rgb.size() >= kParallelDisplayFrom)
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
     for (int r = 0; r < rows; ++r) {
         const Color* src = rgb + std::size_t(r) * std::size_t(width);
         std::uint8_t* dst = out + std::size_t(rows - 1 - r) * std::size_t(width) * 3;

@@ -6,12 +6,14 @@
 #include "render/display_map.hpp"
 #include "render/tracers.hpp"
 #include "common/memory_budget.hpp"
+#include "common/thread_team.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <new>
 #include <string>
@@ -102,12 +104,34 @@ struct Admission {
     ErrorCode code;
     std::string message;
     std::size_t bytes;
+    int threads = 1;  ///< the team the render runs with, when admitted
 };
+
+// The team of threads the render can start (common/thread_team.hpp): all cores falls back to
+// those that could be started; an explicit count is refused unless all of them could be.
+Admission with_team(Admission a, const RenderOptions& opt) {
+    const int wanted = thread_count(opt);
+    const detail::TeamProbe team = detail::probe_team(wanted);
+    a.threads = team.threads;
+    if (team.threads == wanted || opt.threads == 0) return a;
+    return {Status::out_of_memory, ErrorCode::out_of_memory,
+            "render: cannot start " + std::to_string(wanted) + " threads (" + std::to_string(team.threads) +
+                " could be started): " + std::strerror(team.error),
+            a.bytes};
+}
+
+// `opt` with the admitted team.
+RenderOptions on_team(const RenderOptions& opt, const Admission& a) {
+    RenderOptions o = opt;
+    o.threads = a.threads;
+    return o;
+}
 
 Admission admit(const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, RenderOutput out) {
     if (Problem err = check_view(vp, opt.precision); !err.empty())
         return {Status::invalid_argument, err.code, std::move(err.message), 0};
-    if (opt.threads < 0) return {Status::invalid_argument, ErrorCode::invalid_argument, "threads: must be >= 0", 0};
+    if (std::string err = check_threads(opt.threads); !err.empty())
+        return {Status::invalid_argument, ErrorCode::invalid_argument, std::move(err), 0};
     if (std::string err = check_camera(opt.camera); !err.empty())
         return {Status::invalid_argument, ErrorCode::invalid_camera, err, 0};
     // A camera check_camera accepts fails check_camera_for only on float's range.
@@ -118,10 +142,11 @@ Admission admit(const Scene& scene, const ViewPlane& vp, const RenderOptions& op
         return {Status::unsupported_precision, ErrorCode::unsupported_precision,
                 std::string("render: ") + to_string(Status::unsupported_precision), 0};
     const Need need = bytes_needed(scene, vp, opt, out);
-    if (need.total() <= kCheckAbove) return {Status::ok, ErrorCode::none, {}, need.total()};
+    if (need.total() <= kCheckAbove) return with_team({Status::ok, ErrorCode::none, {}, need.total()}, opt);
     const detail::MemoryBudget budget = detail::available_memory();
     const std::size_t reserve = budget.reserve(thread_count(opt));
-    if (budget.bytes >= reserve && budget.bytes - reserve >= need.total()) return {Status::ok, ErrorCode::none, {}, need.total()};
+    if (budget.bytes >= reserve && budget.bytes - reserve >= need.total())
+        return with_team({Status::ok, ErrorCode::none, {}, need.total()}, opt);
     return {Status::out_of_memory, ErrorCode::out_of_memory,
             "render " + std::to_string(vp.hres) + "x" + std::to_string(vp.vres) + " (" + tracer_name(opt.tracer) +
                 " tracer, " + (opt.precision == Precision::f32 ? "float" : "double") + "): needs " + mib(need.total()) +
@@ -154,9 +179,11 @@ void hit_pass(const Scene::Impl& m, const ViewPlane& vp, const RenderOptions& op
 
 }  // namespace
 
-Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt) {
+Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const RenderOptions& options) {
     const Scene::Impl& m = scene.impl();
-    if (const Status s = admit(scene, vp, opt, RenderOutput::frame).status; s != Status::ok) return s;
+    const Admission a = admit(scene, vp, options, RenderOutput::frame);
+    if (a.status != Status::ok) return a.status;
+    const RenderOptions opt = on_team(options, a);
     try {
         const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
         frame.hres = vp.hres, frame.vres = vp.vres;
@@ -169,8 +196,10 @@ Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const 
     return Status::ok;
 }
 
-Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, const RenderOptions& opt, ToneMap tone) {
-    if (const Status s = admit(scene, vp, opt, RenderOutput::image).status; s != Status::ok) return s;
+Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, const RenderOptions& options, ToneMap tone) {
+    const Admission a = admit(scene, vp, options, RenderOutput::image);
+    if (a.status != Status::ok) return a.status;
+    const RenderOptions opt = on_team(options, a);
     if (opt.tracer != Tracer::colour) {
         Frame frame;
         if (const Status s = render_into(frame, scene, vp, opt); s != Status::ok) return s;

@@ -18,8 +18,9 @@ public:
 
     /// Replaces `text` with the next whole lines (the last line of the input may lack its
     /// '\n') and sets `first_line` to the number of the first of them (from 1). Returns false
-    /// at the end of the input. A read error or a line longer than 64 MiB is put in `error`
-    /// ("ORIGIN: cannot read: ...") and the reader then stays at the end.
+    /// at the end of the input. A read error, a line longer than 64 MiB or running out of memory
+    /// is put in `error` ("ORIGIN: cannot read: ...", "ORIGIN: line 3: out of memory reading a
+    /// line (48.0 MiB read)") and the reader then stays at the end.
     bool next(std::string& text, std::size_t& first_line, std::optional<std::string>& error);
 
 private:

@@ -1,0 +1,65 @@
+"""Thread counts and threads that cannot be started (docs/design.md §17): one range,
+0..lanecast.MAX_THREADS, for render and the queries as for the library and the tool; a render
+whose threads cannot be started raises MemoryError, and the interpreter goes on."""
+import os
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+import lanecast
+
+
+def test_one_documented_maximum():
+    assert lanecast.MAX_THREADS == 1024
+
+
+@pytest.mark.parametrize("threads", [10**5, lanecast.MAX_THREADS + 1, -1])
+def test_a_thread_count_out_of_range_raises_and_the_interpreter_goes_on(threads):
+    scene = lanecast.load_scene("fig3-18-red-sphere")
+    message = f"threads: must be from 0 \\(all cores\\) to 1024, got {threads}"
+    with pytest.raises(ValueError, match=message):
+        lanecast.render(scene, threads=threads)
+    o, d = np.array([[0.0, 0.0, 200.0]]), np.array([[0.0, 0.0, -1.0]])
+    with pytest.raises(ValueError, match=message):
+        scene.intersect(o, d, threads=threads)
+    assert lanecast.render(scene, threads=1)[100, 100].tolist() == [255, 0, 0]
+
+
+# Run as "nobody" under RLIMIT_NPROC = 1 (root is exempt from the limit): the first line says
+# whether the limit binds here; then a render on 2 threads must raise, one on all cores fall back.
+UNDER_NPROC = textwrap.dedent("""
+    import threading
+    try:
+        threading.Thread(target=lambda: None).start()
+        print("not enforced")
+        raise SystemExit(0)
+    except RuntimeError:
+        print("enforced")
+    import lanecast
+    scene = lanecast.load_scene("fig3-18-red-sphere")
+    try:
+        lanecast.render(scene, threads=2)
+        print("no exception")
+    except MemoryError as e:
+        print("MemoryError:", e)
+    print("fallback", lanecast.render(scene, threads=0)[100, 100].tolist())
+""")
+
+
+def test_a_render_whose_threads_cannot_start_raises_and_the_interpreter_goes_on():
+    prefix = ["prlimit", "--nproc=1"]
+    if os.geteuid() == 0:
+        prefix = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] + prefix
+    # This very module; numpy's BLAS starts no threads at import.
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.abspath(lanecast.__file__)), OPENBLAS_NUM_THREADS="1")
+    done = subprocess.run(prefix + [sys.executable, "-c", UNDER_NPROC], capture_output=True, text=True, env=env)
+    lines = done.stdout.splitlines()
+    if lines[:1] == ["not enforced"]:
+        pytest.skip("RLIMIT_NPROC does not refuse threads for this user here")
+    assert done.returncode == 0, done.stderr
+    assert lines == ["enforced",
+                     "MemoryError: render: cannot start 2 threads (1 could be started): Resource temporarily unavailable",
+                     "fallback [255, 0, 0]"], done.stdout + done.stderr
