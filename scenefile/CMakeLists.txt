@@ -36,6 +36,7 @@ add_library(lanecast_scenefile STATIC
   src/line_reader.cpp
   src/npy_header.cpp
   src/output.cpp
+  src/same_file.cpp
   src/hits_csv.cpp
   src/png_writer.cpp
   ${lanecast_scene_data})

@@ -8,6 +8,7 @@
 #include <scenefile/output.hpp>
 #include <scenefile/png_writer.hpp>
 #include <scenefile/rays_csv.hpp>
+#include <scenefile/same_file.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -71,6 +72,9 @@ public:
         if (const std::string err = check_pixel_count(rv); !err.empty()) return fail(err);
         const ViewPlane& view = rv.view;
         const std::string png_path = output_.empty() ? desc.name + ".png" : output_;
+        // Both would be committed to one file and only the last would survive.
+        if (!hits_.empty() && scenefile::same_file(png_path, hits_))
+            return fail(hits_ + ": --hits names the same file as -o " + png_path + " (each output needs its own file)");
 
         RenderOptions options;
         options.precision = to_precision(scene_.precision);

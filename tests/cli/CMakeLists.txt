@@ -10,6 +10,7 @@ lanecast_add_test(scenefile_test
   rays_csv_test.cpp
   atomic_file_test.cpp
   output_faults_test.cpp
+  same_file_test.cpp
   png_writer_test.cpp
   npy_header_test.cpp
   npy_bytes.cpp
@@ -35,6 +36,7 @@ if(TARGET lanecast)
     cli_faults_test.cpp
     cli_fatal_paths_test.cpp
     cli_threads_test.cpp
+    cli_same_output_test.cpp
     cli_version_test.cpp
     cli_run.cpp
     temp_dir.cpp
