@@ -3,13 +3,11 @@
 // written, and all cores (--threads 0) falls back to the threads that can be started, with the
 // same answers. Out-of-range counts are refused the same way by render and cast.
 #include "cli_run.hpp"
+#include "nproc_limit.hpp"
 
 #include <gtest/gtest.h>
 
-#include <pthread.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
@@ -23,29 +21,10 @@ std::string nproc_prefix() {
     return std::string(::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + "prlimit --nproc=1";
 }
 
-extern "C" void* nothing(void*) { return nullptr; }
-
-/// Why RLIMIT_NPROC cannot refuse a thread here, or "" when it can: a child takes the user the
-/// tool will run as and the limit, then tries to start one thread.
+/// Why RLIMIT_NPROC cannot refuse a thread to the tool here, or "" when it can.
 std::string nproc_not_enforced() {
-    if (::access("/usr/bin/setpriv", X_OK) != 0 && ::geteuid() == 0) return "setpriv(1) is missing: cannot run as nobody";
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(3);
-        const rlimit one{1, 1};
-        if (::setrlimit(RLIMIT_NPROC, &one) != 0) ::_exit(4);
-        pthread_t id;
-        ::_exit(::pthread_create(&id, nullptr, nothing, nullptr) != 0 ? 0 : 1);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (!WIFEXITED(status)) return "the probe child did not exit";
-    switch (WEXITSTATUS(status)) {
-        case 0: return "";
-        case 1: return "RLIMIT_NPROC is not enforced for this user here (CAP_SYS_RESOURCE or CAP_SYS_ADMIN?)";
-        case 3: return "cannot switch to the user nobody (65534)";
-        default: return "cannot set RLIMIT_NPROC";
-    }
+    if (::geteuid() == 0 && ::access("/usr/bin/setpriv", X_OK) != 0) return "setpriv(1) is missing: cannot run as nobody";
+    return lctest::under_nproc_limit([] { return std::string(); });
 }
 
 class CliThreads : public CliTest {

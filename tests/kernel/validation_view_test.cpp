@@ -55,16 +55,28 @@ TEST(ValidationView, InvalidViewPlanesAreRefused) {
     }
 }
 
-TEST(ValidationView, NegativeThreadsAreRefused) {
+// One range for every entry (lanecast::kMaxThreads): the tool and the Python module check theirs
+// with the same check_threads.
+TEST(ValidationView, ThreadCountsOutsideTheRangeAreRefused) {
     auto scene = lanecast::SceneBuilder().add(lanecast::SphereDesc{}).build();
     ASSERT_TRUE(scene.has_value()) << scene.error();
-    lanecast::RenderOptions opt;
-    opt.threads = -1;
-    auto frame = lanecast::render(*scene, {}, opt);
-    ASSERT_FALSE(frame.has_value());
-    EXPECT_NE(frame.error().find("threads: must be >= 0"), std::string::npos) << frame.error();
-    lanecast::Frame f;
-    EXPECT_EQ(lanecast::render_into(f, *scene, {}, opt), lanecast::Status::invalid_argument);
+    for (const int threads : {-1, lanecast::kMaxThreads + 1, 100000}) {
+        lanecast::RenderOptions opt;
+        opt.threads = threads;
+        const std::string message = "threads: must be from 0 (all cores) to 1024, got " + std::to_string(threads);
+        EXPECT_EQ(lanecast::check_threads(threads), message);
+        auto frame = lanecast::render(*scene, {}, opt);
+        ASSERT_FALSE(frame.has_value()) << threads;
+        EXPECT_EQ(frame.error(), message);
+        EXPECT_EQ(frame.code(), lanecast::ErrorCode::invalid_argument);
+        EXPECT_EQ(lanecast::check_render(*scene, {}, opt).error(), message);
+        lanecast::Frame f;
+        EXPECT_EQ(lanecast::render_into(f, *scene, {}, opt), lanecast::Status::invalid_argument);
+        lanecast::Image8 image;
+        EXPECT_EQ(lanecast::render_image(image, *scene, {}, opt), lanecast::Status::invalid_argument);
+    }
+    EXPECT_EQ(lanecast::check_threads(0), "");
+    EXPECT_EQ(lanecast::check_threads(lanecast::kMaxThreads), "");
 }
 
 TEST(ValidationView, SmallestValidViewRenders) {
