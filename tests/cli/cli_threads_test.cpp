@@ -4,6 +4,7 @@
 // same answers. Out-of-range counts are refused the same way by render and cast.
 #include "cli_run.hpp"
 #include "nproc_limit.hpp"
+#include "sanitized.hpp"
 
 #include <gtest/gtest.h>
 
@@ -77,7 +78,8 @@ TEST_F(CliTest, ThreadCountsBeyondTheMaximumAreRefusedAlike) {
     dir.write("rays.csv", "0,0,200,0,0,-1\n");
     for (const std::string command : {"render -o out.png", "cast --scene fig3-18-red-sphere --rays rays.csv"})
         for (const std::string count : {"1025", "-1"}) {
-            const auto r = run(command + " --threads " + count);
+            // 1 GB: a count let through by mistake cannot start its threads (no limit under ASan).
+            const auto r = run(command + " --threads " + count, lctest::kSanitized ? "" : "prlimit --as=1000000000");
             EXPECT_EQ(r.status, 2) << command;
             EXPECT_EQ(lines(r.err), Names{"lanecast: --threads: must be from 0 (all cores) to 1024, got " + count +
                                           " (see lanecast --help)"})

@@ -1,6 +1,8 @@
 // render(), render_into() and render_image() refuse invalid view planes and options with a
 // message (render) or Status::invalid_argument (render_into, render_image).
+#include "nproc_limit.hpp"
 #include "random_scene.hpp"
+#include "sanitized.hpp"
 
 #include <limits>
 
@@ -56,27 +58,32 @@ TEST(ValidationView, InvalidViewPlanesAreRefused) {
 }
 
 // One range for every entry (lanecast::kMaxThreads): the tool and the Python module check theirs
-// with the same check_threads.
+// with the same check_threads. The renders run in a child under RLIMIT_AS: a count let through
+// by mistake fails to start its threads there.
 TEST(ValidationView, ThreadCountsOutsideTheRangeAreRefused) {
+    EXPECT_EQ(lanecast::check_threads(0), "");
+    EXPECT_EQ(lanecast::check_threads(lanecast::kMaxThreads), "");
     auto scene = lanecast::SceneBuilder().add(lanecast::SphereDesc{}).build();
     ASSERT_TRUE(scene.has_value()) << scene.error();
     for (const int threads : {-1, lanecast::kMaxThreads + 1, 100000}) {
-        lanecast::RenderOptions opt;
-        opt.threads = threads;
         const std::string message = "threads: must be from 0 (all cores) to 1024, got " + std::to_string(threads);
         EXPECT_EQ(lanecast::check_threads(threads), message);
-        auto frame = lanecast::render(*scene, {}, opt);
-        ASSERT_FALSE(frame.has_value()) << threads;
-        EXPECT_EQ(frame.error(), message);
-        EXPECT_EQ(frame.code(), lanecast::ErrorCode::invalid_argument);
-        EXPECT_EQ(lanecast::check_render(*scene, {}, opt).error(), message);
-        lanecast::Frame f;
-        EXPECT_EQ(lanecast::render_into(f, *scene, {}, opt), lanecast::Status::invalid_argument);
-        lanecast::Image8 image;
-        EXPECT_EQ(lanecast::render_image(image, *scene, {}, opt), lanecast::Status::invalid_argument);
+        // No limit under a sanitizer: its runtime maps terabytes of shadow memory.
+        const std::string failed = under_address_limit(kSanitized ? RLIM_INFINITY : rlim_t(1) << 30, [&]() -> std::string {
+            lanecast::RenderOptions opt;
+            opt.threads = threads;
+            const auto frame = lanecast::render(*scene, {}, opt);
+            if (frame || frame.error() != message || frame.code() != lanecast::ErrorCode::invalid_argument)
+                return "render: " + (frame ? std::string("rendered") : frame.error());
+            if (lanecast::check_render(*scene, {}, opt).error() != message) return "check_render";
+            lanecast::Frame f;
+            if (lanecast::render_into(f, *scene, {}, opt) != lanecast::Status::invalid_argument) return "render_into";
+            lanecast::Image8 image;
+            if (lanecast::render_image(image, *scene, {}, opt) != lanecast::Status::invalid_argument) return "render_image";
+            return "";
+        });
+        EXPECT_EQ(failed, "") << "threads = " << threads;
     }
-    EXPECT_EQ(lanecast::check_threads(0), "");
-    EXPECT_EQ(lanecast::check_threads(lanecast::kMaxThreads), "");
 }
 
 TEST(ValidationView, SmallestValidViewRenders) {

@@ -6,7 +6,6 @@ import subprocess
 import sys
 import textwrap
 
-import numpy as np
 import pytest
 
 import lanecast
@@ -16,16 +15,38 @@ def test_one_documented_maximum():
     assert lanecast.MAX_THREADS == 1024
 
 
+# In a child under RLIMIT_AS (1 GB: a few hundred threads' stacks), so that a count let through
+# by mistake fails to start its threads there instead of loading the machine.
+OUT_OF_RANGE = textwrap.dedent("""
+    import sys
+    import numpy as np
+    import lanecast
+    threads = int(sys.argv[1])
+    scene = lanecast.load_scene("fig3-18-red-sphere")
+    o, d = np.array([[0.0, 0.0, 200.0]]), np.array([[0.0, 0.0, -1.0]])
+    for call in (lambda: lanecast.render(scene, threads=threads), lambda: scene.intersect(o, d, threads=threads)):
+        try:
+            call()
+            print("no exception")
+        except ValueError as e:
+            print("ValueError:", e)
+    print("then", lanecast.render(scene, threads=1)[100, 100].tolist())
+""")
+
+
+def run_python(script, *args, prefix=()):
+    """Runs `script` with this very module; numpy's BLAS starts no threads at import."""
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.abspath(lanecast.__file__)), OPENBLAS_NUM_THREADS="1")
+    return subprocess.run([*prefix, sys.executable, "-c", script, *map(str, args)], capture_output=True, text=True,
+                          env=env)
+
+
 @pytest.mark.parametrize("threads", [10**5, lanecast.MAX_THREADS + 1, -1])
 def test_a_thread_count_out_of_range_raises_and_the_interpreter_goes_on(threads):
-    scene = lanecast.load_scene("fig3-18-red-sphere")
-    message = f"threads: must be from 0 \\(all cores\\) to 1024, got {threads}"
-    with pytest.raises(ValueError, match=message):
-        lanecast.render(scene, threads=threads)
-    o, d = np.array([[0.0, 0.0, 200.0]]), np.array([[0.0, 0.0, -1.0]])
-    with pytest.raises(ValueError, match=message):
-        scene.intersect(o, d, threads=threads)
-    assert lanecast.render(scene, threads=1)[100, 100].tolist() == [255, 0, 0]
+    done = run_python(OUT_OF_RANGE, threads, prefix=["prlimit", "--as=1000000000"])
+    assert done.returncode == 0, done.stderr
+    message = f"ValueError: threads: must be from 0 (all cores) to 1024, got {threads}"
+    assert done.stdout.splitlines() == [message, message, "then [255, 0, 0]"], done.stdout + done.stderr
 
 
 # Run as "nobody" under RLIMIT_NPROC = 1 (root is exempt from the limit): the first line says
@@ -53,9 +74,7 @@ def test_a_render_whose_threads_cannot_start_raises_and_the_interpreter_goes_on(
     prefix = ["prlimit", "--nproc=1"]
     if os.geteuid() == 0:
         prefix = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] + prefix
-    # This very module; numpy's BLAS starts no threads at import.
-    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.abspath(lanecast.__file__)), OPENBLAS_NUM_THREADS="1")
-    done = subprocess.run(prefix + [sys.executable, "-c", UNDER_NPROC], capture_output=True, text=True, env=env)
+    done = run_python(UNDER_NPROC, prefix=prefix)
     lines = done.stdout.splitlines()
     if lines[:1] == ["not enforced"]:
         pytest.skip("RLIMIT_NPROC does not refuse threads for this user here")
