@@ -39,11 +39,12 @@ inline std::string in_child(const std::function<std::string()>& body) {
 }
 
 /// `body` in a child whose address space is limited to `bytes` (a few hundred threads' stacks
-/// at 1 GiB: a thread count let through by mistake fails there, not on the machine).
+/// at 1 GiB: a thread count let through by mistake fails there, not on the machine);
+/// RLIM_INFINITY leaves the limit as it is.
 inline std::string under_address_limit(rlim_t bytes, const std::function<std::string()>& body) {
     return in_child([&]() -> std::string {
         const rlimit limit{bytes, bytes};
-        if (::setrlimit(RLIMIT_AS, &limit) != 0) return "cannot set RLIMIT_AS";
+        if (bytes != RLIM_INFINITY && ::setrlimit(RLIMIT_AS, &limit) != 0) return "cannot set RLIMIT_AS";
         return body();
     });
 }
