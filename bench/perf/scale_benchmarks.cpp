@@ -1,4 +1,4 @@
-// scale/<n>/<pinhole|incoherent>/<packet|stream>/<engine>/<precision>, occluded/<n>/<packet|stream>/
+// scale/<n>/<pinhole|incoherent|pinhole-shuffled>/<packet|stream>/<engine>/<precision>, occluded/<n>/<packet|stream>/
 // <engine>/float, crossover/<n>/... and build/<n>/<kernel|embree> (docs/design.md §9, §12). Engines: kernel (the BVH
 // the scene builds), kernel_bruteforce (Accel::none; on n >= 10^5 a 1/16 subset of the rays, so
 // that a pass stays short — rays/s is per ray either way), embree. Every row is checked before
@@ -11,11 +11,13 @@
 #include "embree_scale.hpp"
 #include "scale_workload.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 
 namespace lanecast::bench {
@@ -97,11 +99,24 @@ void packet_row(const std::string& name, std::size_t n, const std::string& engin
     });
 }
 
+// The stream rows' rays: `incoherent` (incoherent_rays), or `pinhole-shuffled`, the pinhole
+// packets' rays in a random order (a fixed seed), as a host that gathers a view's rays from
+// elsewhere hands them over.
+std::vector<Ray<float>> stream_rays(const std::string& kind, std::size_t n) {
+    if (kind == "incoherent") return incoherent_rays(n);
+    std::vector<Ray<float>> out;
+    for (const RayPacket<float>& p : pinhole_packets())
+        for (int l = 0; l < 8; ++l) out.push_back({p.ox[l], p.oy[l], p.oz[l], p.dx[l], p.dy[l], p.dz[l]});
+    std::mt19937_64 g(20);
+    std::shuffle(out.begin(), out.end(), g);
+    return out;
+}
+
 template <class T>
-void stream_row(const std::string& name, std::size_t n, const std::string& engine) {
-    add(name, [name, n, engine](benchmark::State& state) {
+void stream_row(const std::string& name, std::size_t n, const std::string& engine, const std::string& kind = "incoherent") {
+    add(name, [name, n, engine, kind](benchmark::State& state) {
         Fixture& f = fixture(n);
-        const auto rf = engine == "kernel_bruteforce" ? subset(incoherent_rays(n), n) : incoherent_rays(n);
+        const auto rf = engine == "kernel_bruteforce" ? subset(stream_rays(kind, n), n) : stream_rays(kind, n);
         std::vector<Ray<T>> rays;
         if constexpr (sizeof(T) == 4) rays = rf; else rays = widen(rf);
         std::vector<Hit<T>> hits(rays.size());
@@ -222,6 +237,7 @@ void register_scale_benchmarks() {
         stream_row<float>("scale/" + s + "/incoherent/stream/kernel/float", n, "kernel");
         stream_row<double>("scale/" + s + "/incoherent/stream/kernel/double", n, "kernel");
         stream_row<float>("scale/" + s + "/incoherent/stream/kernel_bruteforce/float", n, "kernel_bruteforce");
+        stream_row<float>("scale/" + s + "/pinhole-shuffled/stream/kernel/float", n, "kernel", "pinhole-shuffled");
         for (const bool packets : {true, false}) {
             const std::string o = "occluded/" + s + (packets ? "/packet/" : "/stream/");
             occluded_row(o + "kernel/float", n, packets, "kernel");
@@ -231,6 +247,7 @@ void register_scale_benchmarks() {
         if (embree_available()) {
             packet_row<float>("scale/" + s + "/pinhole/packet/embree/float", n, "embree");
             stream_row<float>("scale/" + s + "/incoherent/stream/embree/float", n, "embree");
+            stream_row<float>("scale/" + s + "/pinhole-shuffled/stream/embree/float", n, "embree", "pinhole-shuffled");
         }
     }
     // crossover/<n>/...: the BVH against brute force on small scenes (where Accel::automatic switches).

@@ -1,5 +1,6 @@
 # BVH against brute force, bit for bit, on every query path (docs/design.md §12).
-lanecast_add_test(bvh_test bvh_scenes.cpp bvh_equivalence_test.cpp bvh_packet_test.cpp bvh_scene_storage_test.cpp)
+lanecast_add_test(bvh_test bvh_scenes.cpp bvh_equivalence_test.cpp bvh_packet_test.cpp bvh_scene_storage_test.cpp
+                  bvh_stream_test.cpp)
 target_link_libraries(bvh_test PRIVATE lanecast_kernel_test_support)
 
 # 2^24 + 10 spheres in float: ids beyond float's integers. Heavy: not run under the sanitizers.

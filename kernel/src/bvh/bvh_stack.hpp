@@ -17,6 +17,8 @@ class BvhStack {
 public:
     [[nodiscard]] bool empty() const noexcept { return top_ == 0; }
     Entry pop() noexcept { return items_[--top_]; }
+    /// The entry pop() returns next (the stack is not empty).
+    [[nodiscard]] const Entry& top() const noexcept { return items_[top_ - 1]; }
     void push(const Entry& e) noexcept {
         assert(top_ < kBvhStackSize);
         items_[top_++] = e;

@@ -225,16 +225,38 @@ inline RayLanes<T, Arch> stream_lanes(const RayStream<T>& rs, std::size_t base, 
     return make_lanes(o, d, S::lanes((1u << count) - 1u, 0), B::load_aligned(lo), B::load_aligned(hi));
 }
 
-/// Every ray of a stream through the BVH, one at a time; `put(i, occluded, t, id)` stores ray i's
-/// answer (nearest: t and id; `K.any_hit`: occluded).
+/// Rays [base, base + n) of a stream (0 < n <= 8) as a packet with their intervals (the
+/// scene's epsilon and +inf where the stream gives none); lanes from n on repeat ray `base`.
+template <class T>
+inline void stream_packet(const RayStream<T>& rs, std::size_t base, int n, T epsilon, RayPacket<T>& p,
+                          IntervalPacket<T>& iv) noexcept {
+    for (int l = 0; l < kPacketSize; ++l) {
+        T o[3], d[3];
+        stream_ray(rs, base + std::size_t(l < n ? l : 0), epsilon, o, d, iv.tmin[l], iv.tmax[l]);
+        p.ox[l] = o[0], p.oy[l] = o[1], p.oz[l] = o[2], p.dx[l] = d[0], p.dy[l] = d[1], p.dz[l] = d[2];
+    }
+}
+
+/// Every ray of a stream through the BVH, eight consecutive rays at a time as a packet: walked
+/// together where they are coherent (packet_kernel's and occluded_kernel's test), else ray by
+/// ray, so a stream in a coherent order (a view's rays by rows, or as Scene reorders them,
+/// stream_order.hpp) gets the packets' speed. `put(i, occluded, t, id)` stores ray i's answer
+/// (nearest: t and id; `K.any_hit`: occluded).
 template <class T, class Arch, unsigned F, Walk K, class Put>
 inline void bvh_stream(const SceneView<T>& s, const RayStream<T>& rs, Put&& put) noexcept {
-    for (std::size_t i = 0; i < rs.count; ++i) {
-        T o[3], d[3], lo, hi, t;
-        std::int32_t id;
-        stream_ray(rs, i, s.epsilon, o, d, lo, hi);
-        const bool occluded = bvh_query<T, Arch, F, K>(s, o, d, lo, hi, t, id);
-        put(i, occluded, t, id);
+    for (std::size_t base = 0; base < rs.count; base += kPacketSize) {
+        const int n = int(rs.count - base < std::size_t(kPacketSize) ? rs.count - base : std::size_t(kPacketSize));
+        RayPacket<T> p;
+        IntervalPacket<T> iv;
+        stream_packet(rs, base, n, s.epsilon, p, iv);
+        if constexpr (K.any_hit) {
+            const unsigned hit = occluded_kernel<T, Arch, F>(s, p, &iv, lanes_first(n));
+            for (int l = 0; l < n; ++l) put(base + std::size_t(l), ((hit >> l) & 1u) != 0, T(0), -1);
+        } else {
+            HitPacket<T> h;
+            packet_kernel<T, Arch, F>(s, p, &iv, h, lanes_first(n));
+            for (int l = 0; l < n; ++l) put(base + std::size_t(l), false, h.t[l], h.id[l]);
+        }
     }
 }
 

@@ -53,9 +53,12 @@ template <class T, class Arch>
                                                            Batch<T, Arch> tmax) noexcept {
     using B = typename Simd<T, Arch>::B;
     const B big(std::numeric_limits<T>::max()), zero(T(0));
-    // o and d member by member: GCC copies a whole Batch3 in 16-byte pieces, and the 32- or
-    // 64-byte loads of them that follow would wait on store forwarding.
-    RayLanes<T, Arch> r{{o.x, o.y, o.z}, {d.x, d.y, d.z}, {}, {}, {}, active, tmin, tmax, B(T(1)), false};
+    // Member by member: GCC copies a whole Batch3 in 16-byte pieces, and the 32- or 64-byte
+    // loads of them that follow would wait on store forwarding; and a braced initializer
+    // zero-fills the whole object first (a `rep stos` of ~1 KB per ray on AVX-512).
+    RayLanes<T, Arch> r;
+    r.o.x = o.x, r.o.y = o.y, r.o.z = o.z, r.d.x = d.x, r.d.y = d.y, r.d.z = d.z;
+    r.valid = active, r.eps = tmin, r.tmax = tmax, r.t_scale = B(T(1)), r.scaled = false;
     r.valid = r.valid & (xsimd::abs(o.x) <= big) & (xsimd::abs(o.y) <= big) & (xsimd::abs(o.z) <= big) &
               (xsimd::abs(d.x) <= big) & (xsimd::abs(d.y) <= big) & (xsimd::abs(d.z) <= big) &
               ((d.x != zero) | (d.y != zero) | (d.z != zero)) & (tmin < tmax);

@@ -46,6 +46,9 @@ void walk(const CullView<T>& v, CullRegion<T, Arch>& g, CullCounters& n) noexcep
     stack.push({-std::numeric_limits<float>::infinity(), 0, 0, {0, std::uint8_t(g.nx - 1), 0, std::uint8_t(g.ny - 1)}, 0, 0, 0, 0});
     while (!stack.empty()) {
         const CullEntry e = stack.pop();
+        // The next entry's lines load while this one is visited (the nearest child, pushed last,
+        // is popped at once: prefetching it when pushed would hide nothing).
+        if (!stack.empty()) prefetch_child(v, stack.top().first, stack.top().count);
         if (T(e.t) > g.far_over(e.span.x0, e.span.x1, e.span.y0, e.span.y1)) continue;
         if (e.count > 0) {
             // A leaf covers a few vectors of the tiles it reaches: their own bounds are nearer.
@@ -67,7 +70,6 @@ void walk(const CullView<T>& v, CullRegion<T, Arch>& g, CullCounters& n) noexcep
             if (sp.x0 > sp.x1 || T(cr.near[c]) > g.far_over(sp.x0, sp.x1, sp.y0, sp.y1)) continue;
             stack.push_by_distance(base, {cr.near[c], node.first[c], node.count[c], sp, px(cr.c0[c], ox, w),
                                           px(cr.c1[c], ox, w), px(cr.r0[c], oy, h), px(cr.r1[c], oy, h)});
-            prefetch_child(v, node.first[c], node.count[c]);
         }
     }
 }
