@@ -53,5 +53,14 @@ target_link_libraries(lanecast_scenefile PUBLIC lanecast::kernel
 # finds nlohmann_json and PNG), so hosts read the same scene files, rays CSV and PNGs.
 include(GNUInstallDirs)
 install(TARGETS lanecast_scenefile EXPORT lanecastScenefileTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/scenefile DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The headers are <lanecast/scenefile/...>; <scenefile/...> forwards to them (deprecated, kept for
+# one minor version: docs/design.md §15).
+install(DIRECTORY include/lanecast include/scenefile DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT lanecastScenefileTargets NAMESPACE lanecast:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lanecast)
+
+# lanecast-scenefile.pc beside lanecast.pc, its paths relative to the .pc file as there.
+file(RELATIVE_PATH lanecast_scenefile_pc_up ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" lanecast_scenefile_pc_up "${lanecast_scenefile_pc_up}")
+set(LANECAST_PC_PREFIX "\${pcfiledir}/${lanecast_scenefile_pc_up}")
+configure_file(lanecast-scenefile.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lanecast-scenefile.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lanecast-scenefile.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

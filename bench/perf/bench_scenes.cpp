@@ -2,8 +2,8 @@
 
 #include "scale_workload.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <cstdio>
 #include <cstdlib>

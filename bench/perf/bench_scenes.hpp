@@ -6,7 +6,7 @@
 
 #include <lanecast/lanecast.hpp>
 #include <scalar_ref/world.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <memory>
 #include <string>

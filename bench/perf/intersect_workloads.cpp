@@ -1,6 +1,6 @@
 #include "intersect_workloads.hpp"
 
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include "benchmarks.hpp"
 #include "render_engines.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
 
 namespace lanecast::bench {
 

@@ -7,7 +7,7 @@
 #include "variants.hpp"
 
 #include <lanecast/version.hpp>
-#include <scenefile/atomic_file.hpp>
+#include <lanecast/scenefile/atomic_file.hpp>
 
 #include <CLI/CLI.hpp>
 

@@ -1,8 +1,8 @@
 // A host that reads a scene file with lanecast::scenefile (the tool's formats) and writes the
 // render as a PNG: host_scene SCENE.json OUT.png. Exit status 2 on any error, with one line.
 #include <lanecast/lanecast.hpp>
-#include <scenefile/png_writer.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/png_writer.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <cstdio>
 #include <string>

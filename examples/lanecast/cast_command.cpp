@@ -4,9 +4,9 @@
 #include "commands.hpp"
 
 #include <lanecast/threads.hpp>
-#include <scenefile/npy.hpp>
-#include <scenefile/output.hpp>
-#include <scenefile/text_file.hpp>
+#include <lanecast/scenefile/npy.hpp>
+#include <lanecast/scenefile/output.hpp>
+#include <lanecast/scenefile/text_file.hpp>
 
 #include <algorithm>
 #include <cerrno>

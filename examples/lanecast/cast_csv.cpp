@@ -2,8 +2,8 @@
 #include "cast_job.hpp"
 #include "ordered_pipeline.hpp"
 
-#include <scenefile/line_reader.hpp>
-#include <scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/line_reader.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
 
 #include <new>
 #include <vector>

@@ -7,8 +7,8 @@
 
 #include <lanecast/render.hpp>
 #include <lanecast/scene.hpp>
-#include <scenefile/npy.hpp>
-#include <scenefile/output.hpp>
+#include <lanecast/scenefile/npy.hpp>
+#include <lanecast/scenefile/output.hpp>
 
 #include <cstdio>
 #include <optional>

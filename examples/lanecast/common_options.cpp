@@ -2,10 +2,10 @@
 
 #include "choices.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
 
 #include <lanecast/threads.hpp>
-#include <scenefile/text_file.hpp>
+#include <lanecast/scenefile/text_file.hpp>
 
 #include <cstdio>
 #include <new>

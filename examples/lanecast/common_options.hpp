@@ -2,7 +2,7 @@
 /// \file common_options.hpp
 /// What `render` and `cast` share: the scene options, loading and building, error exit.
 #include <lanecast/scene.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <CLI/CLI.hpp>
 

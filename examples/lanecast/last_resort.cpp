@@ -1,6 +1,6 @@
 #include "last_resort.hpp"
 
-#include <scenefile/atomic_file.hpp>
+#include <lanecast/scenefile/atomic_file.hpp>
 
 #include <cstdlib>
 #include <exception>

@@ -5,10 +5,10 @@
 #include "render_view.hpp"
 
 #include <lanecast/render.hpp>
-#include <scenefile/output.hpp>
-#include <scenefile/png_writer.hpp>
-#include <scenefile/rays_csv.hpp>
-#include <scenefile/same_file.hpp>
+#include <lanecast/scenefile/output.hpp>
+#include <lanecast/scenefile/png_writer.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/same_file.hpp>
 
 #include <algorithm>
 #include <chrono>

@@ -4,7 +4,7 @@
 /// the real source of each value for error messages (the file, `<stdin>`, `built-in scene
 /// NAME`, or the options that overrode it).
 #include <lanecast/render.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "commands.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
 
 #include <cstdio>
 

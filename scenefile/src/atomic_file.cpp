@@ -1,4 +1,4 @@
-#include <scenefile/atomic_file.hpp>
+#include <lanecast/scenefile/atomic_file.hpp>
 
 #include "temp_cleanup.hpp"
 

@@ -1,5 +1,5 @@
-#include <scenefile/builtin_scenes.hpp>
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include "embedded_scenes.hpp"
 

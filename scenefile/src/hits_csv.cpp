@@ -1,4 +1,4 @@
-#include <scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
 
 #include <charconv>
 #include <cstring>

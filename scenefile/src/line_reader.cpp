@@ -1,4 +1,4 @@
-#include <scenefile/line_reader.hpp>
+#include <lanecast/scenefile/line_reader.hpp>
 
 #include <algorithm>
 #include <cerrno>

@@ -1,5 +1,5 @@
 // The .npy header: a small hand parser for the one Python dict literal NumPy writes.
-#include <scenefile/npy.hpp>
+#include <lanecast/scenefile/npy.hpp>
 
 #include <cctype>
 #include <charconv>

@@ -1,6 +1,6 @@
 #include "npy_rows.hpp"
 
-#include <scenefile/npy.hpp>
+#include <lanecast/scenefile/npy.hpp>
 
 #include <fcntl.h>
 #include <sys/stat.h>

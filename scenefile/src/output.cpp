@@ -1,4 +1,4 @@
-#include <scenefile/output.hpp>
+#include <lanecast/scenefile/output.hpp>
 
 #include <cerrno>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include <scenefile/png_writer.hpp>
+#include <lanecast/scenefile/png_writer.hpp>
 
 #include <png.h>
 

@@ -1,4 +1,4 @@
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <string>
 

@@ -1,6 +1,6 @@
 // The ray-line parser: one pass with std::from_chars (locale-free, exact, fast); the slow
 // path that names the bad field runs only once a line has failed.
-#include <scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
 
 #include <algorithm>
 #include <charconv>

@@ -1,5 +1,5 @@
-#include <scenefile/rays_csv.hpp>
-#include <scenefile/text_file.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/text_file.hpp>
 
 #include "float_cast.hpp"
 

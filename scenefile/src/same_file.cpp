@@ -1,4 +1,4 @@
-#include <scenefile/same_file.hpp>
+#include <lanecast/scenefile/same_file.hpp>
 
 #include <filesystem>
 #include <optional>

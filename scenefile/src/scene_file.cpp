@@ -1,5 +1,5 @@
-#include <scenefile/scene_file.hpp>
-#include <scenefile/text_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
+#include <lanecast/scenefile/text_file.hpp>
 
 #include "json_fields.hpp"
 #include "scene_sax.hpp"

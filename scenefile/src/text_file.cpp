@@ -1,4 +1,4 @@
-#include <scenefile/text_file.hpp>
+#include <lanecast/scenefile/text_file.hpp>
 
 #include <sys/stat.h>
 

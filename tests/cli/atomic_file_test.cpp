@@ -1,5 +1,5 @@
 // Outputs appear whole or not at all, and never leave temporary files behind.
-#include <scenefile/atomic_file.hpp>
+#include <lanecast/scenefile/atomic_file.hpp>
 
 #include "temp_dir.hpp"
 

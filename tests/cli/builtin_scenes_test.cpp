@@ -1,7 +1,7 @@
 // The built-in scenes: names, contents equal to examples/scenes/*.json, and the seeded
 // procedural scenes (portable generator, golden values computed independently).
-#include <scenefile/builtin_scenes.hpp>
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 #include "cli_run.hpp"
 
 #include <lanecast/lanecast.hpp>
-#include <scenefile/builtin_scenes.hpp>
-#include <scenefile/rays_csv.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 #include "png_read.hpp"
 
 #include <lanecast/lanecast.hpp>
-#include <scenefile/builtin_scenes.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

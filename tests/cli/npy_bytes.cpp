@@ -1,6 +1,6 @@
 #include "npy_bytes.hpp"
 
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <cstdio>
 #include <cstring>

@@ -1,5 +1,5 @@
 // The .npy rays header: what is accepted, the exact one-line errors, the header we write.
-#include <scenefile/npy.hpp>
+#include <lanecast/scenefile/npy.hpp>
 
 #include "npy_bytes.hpp"
 #include "temp_dir.hpp"

@@ -2,7 +2,7 @@
 // full device or file system, a signal mid-write — leaves the previous file intact and no
 // temporary file behind. Each case runs in a forked child where it changes process state
 // (limits, user, signals), so the test process itself is unaffected.
-#include <scenefile/atomic_file.hpp>
+#include <lanecast/scenefile/atomic_file.hpp>
 
 #include "fatal_signals.hpp"
 #include "temp_dir.hpp"

@@ -1,5 +1,5 @@
 // PNG output decoded back with libpng's own reader; failures leave existing files alone.
-#include <scenefile/png_writer.hpp>
+#include <lanecast/scenefile/png_writer.hpp>
 
 #include "png_read.hpp"
 #include "temp_dir.hpp"

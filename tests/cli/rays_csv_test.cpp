@@ -1,6 +1,6 @@
 // Ray files in, hit files out: accepted syntax, exact error messages, exact number output.
-#include <scenefile/rays_csv.hpp>
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // scenefile::same_file (docs/design.md §17): one file, however it is named.
-#include <scenefile/same_file.hpp>
+#include <lanecast/scenefile/same_file.hpp>
 
 #include "temp_dir.hpp"
 

@@ -1,5 +1,5 @@
 // Unit tests of the JSON scene parser: defaults, values, and one exact message per error kind.
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

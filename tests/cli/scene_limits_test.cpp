@@ -3,7 +3,7 @@
 // errors, which the streamed parse must keep: the JSON text, the top level, then the objects.
 #include "temp_dir.hpp"
 
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

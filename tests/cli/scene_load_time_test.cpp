@@ -2,7 +2,7 @@
 // check once used, took 0.27 / 0.89 / 17.3 s for 20 000 / 40 000 / 200 000 spheres. Twice the
 // objects must take at most 3× the CPU time: a generous bound that a quadratic parse exceeds
 // at these sizes (about 3.6×) and that a linear one meets with room on a loaded machine (2×).
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "npy_bytes.hpp"
 #include "temp_dir.hpp"
 
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // identical, objects far outside the view. Expected: correct answers, no crash, and the
 // renderer's binned path equal to a brute-force cast of the same pixel rays.
 #include <lanecast/lanecast.hpp>
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <gtest/gtest.h>
 

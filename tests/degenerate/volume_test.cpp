@@ -5,8 +5,8 @@
 // unbinned and on every ISA over a full row of tiles (400 × 16 pixels). Labelled `heavy`:
 // ~1 min in Release, too slow under the sanitizers (the asan test preset excludes the label).
 #include <lanecast/lanecast.hpp>
-#include <scenefile/random_scene.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

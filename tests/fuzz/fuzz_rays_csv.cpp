@@ -6,7 +6,7 @@
 #include "fuzz_check.hpp"
 
 #include <lanecast/lanecast.hpp>
-#include <scenefile/rays_csv.hpp>
+#include <lanecast/scenefile/rays_csv.hpp>
 
 #include <cmath>
 #include <cstdint>

@@ -5,7 +5,7 @@
 #include "fuzz_check.hpp"
 
 #include <lanecast/lanecast.hpp>
-#include <scenefile/scene_file.hpp>
+#include <lanecast/scenefile/scene_file.hpp>
 
 #include <cstdint>
 #include <string_view>

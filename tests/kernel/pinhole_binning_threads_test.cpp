@@ -6,7 +6,7 @@
 #include "render_support.hpp"
 #include "sanitized.hpp"
 
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 namespace lctest {
 namespace {

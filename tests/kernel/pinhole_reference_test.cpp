@@ -8,7 +8,7 @@
 #include "render_support.hpp"
 #include "sanitized.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include "oracle.hpp"
 #include "render_support.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
 
 #include <cmath>
 #include <iostream>

@@ -1,6 +1,6 @@
 #include "render_support.hpp"
 
-#include <scenefile/random_scene.hpp>
+#include <lanecast/scenefile/random_scene.hpp>
 
 #include <gtest/gtest.h>
 

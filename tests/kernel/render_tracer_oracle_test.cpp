@@ -10,7 +10,7 @@
 #include "sanitized.hpp"
 #include "tally.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
 
 #include <algorithm>
 #include <cmath>

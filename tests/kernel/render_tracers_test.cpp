@@ -3,7 +3,7 @@
 // distinct ids (docs/design.md §10).
 #include "render_support.hpp"
 
-#include <scenefile/builtin_scenes.hpp>
+#include <lanecast/scenefile/builtin_scenes.hpp>
 
 #include <cmath>
 #include <map>
