@@ -35,6 +35,7 @@ add_library(lanecast_scenefile STATIC
   src/ray_lines.cpp
   src/line_reader.cpp
   src/npy_header.cpp
+  src/npy_writer.cpp
   src/output.cpp
   src/same_file.cpp
   src/hits_csv.cpp

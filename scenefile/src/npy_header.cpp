@@ -1,4 +1,5 @@
-// The .npy header: a small hand parser for the one Python dict literal NumPy writes.
+// The .npy header: a small hand parser for the one Python dict literal NumPy writes (npy_writer.cpp
+// writes it).
 #include <lanecast/scenefile/npy.hpp>
 
 #include <cctype>
@@ -136,18 +137,6 @@ Expected<NpyRays> read_npy_rays_header(std::FILE* in, const std::string& origin)
     auto rays = rays_of(*floats);
     if (!rays) return Rays::failure(origin + ": npy header: " + rays.error());
     return rays;
-}
-
-std::string npy_header(std::string_view descr, std::size_t rows) {
-    std::string dict = "{'descr': " + std::string(descr) + ", 'fortran_order': False, 'shape': (" +
-                       std::to_string(rows) + ",), }";
-    const std::size_t unpadded = 10 + dict.size() + 1;  // magic, version, length, dict, '\n'
-    dict.append((64 - unpadded % 64) % 64, ' ');
-    dict += '\n';
-    std::string header("\x93NUMPY\x01\x00", 8);
-    header += static_cast<char>(dict.size() & 0xFF);
-    header += static_cast<char>(dict.size() >> 8);
-    return header + dict;
 }
 
 }  // namespace lanecast::scenefile

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,8 +49,15 @@ struct NpyRays {
 /// are "ORIGIN: not a .npy file (bad magic)", "ORIGIN: npy header: shape (...): ...".
 [[nodiscard]] Expected<NpyRays> read_npy_rays_header(std::FILE* in, const std::string& origin);
 
-/// A version 1.0 header for a 1-d array of `rows` elements of dtype `descr` (a Python
-/// literal, e.g. "'|u1'" or "[('id', '<i4'), ('t', '<f8')]"), padded to 64 bytes.
-[[nodiscard]] std::string npy_header(std::string_view descr, std::size_t rows);
+/// A version 1.0 header for a C-order array of `shape` (1 to 8 dimensions) of dtype `descr` (a
+/// Python literal, e.g. "'|u1'" or "[('id', '<i4'), ('t', '<f8')]"), padded with spaces to a
+/// multiple of 64 bytes and to at least `min_size` (a multiple of 64), so that a header written
+/// before the row count is known can be rewritten in place with the same length.
+[[nodiscard]] std::string npy_header(std::string_view descr, std::span<const std::size_t> shape, std::size_t min_size = 0);
+/// npy_header for a 1-d array of `rows` elements.
+[[nodiscard]] std::string npy_header(std::string_view descr, std::size_t rows, std::size_t min_size = 0);
+/// The size of a 1-d header of `descr` whatever its row count: the `min_size` for a header
+/// written before its row count is known.
+[[nodiscard]] std::size_t npy_header_reserve(std::string_view descr);
 
 }  // namespace lanecast::scenefile

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -25,6 +26,13 @@ public:
 
     /// Writes all of `size` bytes. Error: "NAME: cannot write file: REASON".
     [[nodiscard]] Error write(const void* data, std::size_t size);
+    /// The offset the next write goes to, if the bytes written from there can be rewritten in
+    /// place later (a regular file, or standard output redirected to one not opened to append);
+    /// nothing for a pipe, a terminal or a device. For a header whose contents are known last.
+    [[nodiscard]] std::optional<std::int64_t> rewritable_offset() const;
+    /// Overwrites `size` bytes at `offset` (from rewritable_offset, with as many bytes written
+    /// since), then goes on writing at the end. Error: "NAME: cannot write file: REASON".
+    [[nodiscard]] Error rewrite(std::int64_t offset, const void* data, std::size_t size);
     /// A file: AtomicFile::commit. Standard output: flush, and report any earlier write error.
     [[nodiscard]] Error commit();
 
