@@ -8,11 +8,15 @@ add_executable(lanecast
   common_options.cpp
   render_command.cpp
   render_view.cpp
+  render_hits.cpp
   camera_options.cpp
   cast_command.cpp
   cast_kernel.cpp
   cast_csv.cpp
   cast_npy.cpp
+  cast_answers.cpp
+  formats.cpp
+  progress.cpp
   scenes_command.cpp)
 target_link_libraries(lanecast PRIVATE lanecast::scenefile lanecast::kernel CLI11::CLI11 Threads::Threads
   lanecast::warnings)

@@ -1,9 +1,12 @@
 #pragma once
 /// \file cast_job.hpp
-/// A `cast` run once its inputs are open: the formats stream rays through the kernel in
-/// chunks over worker threads, answers written in input order (docs/design.md §11, §15).
+/// A `cast` run once its inputs are open: the rays are read in chunks, cast by worker threads
+/// and their answers written in input order, each side in its own format (docs/design.md §11,
+/// §15).
 #include "cast_kernel.hpp"
+#include "formats.hpp"
 #include "ordered_pipeline.hpp"
+#include "progress.hpp"
 
 #include <lanecast/render.hpp>
 #include <lanecast/scene.hpp>
@@ -24,14 +27,15 @@ struct CastJob {
     std::FILE* in;               ///< the rays, positioned at their first byte
     std::string origin;          ///< the rays' name in messages (path or "<stdin>")
     scenefile::Output& out;      ///< answers go here (committed by the caller on success)
+    Format output;               ///< the answers' format
+    Progress& progress;          ///< told of each chunk written
 };
 
-/// CSV in, CSV out: `id,t` or `1`/`0` per ray line. The first ray line fixes the column
-/// count (6 or 8) for the whole input. Returns the first error in input order.
+/// CSV rays: lines of 6 or 8 numbers; the first ray line fixes the column count for the whole
+/// input. Answers in `precision`. Returns the first error in input order.
 [[nodiscard]] std::optional<std::string> cast_csv(const CastJob& job, Precision precision);
 
-/// .npy in (header already read into `rays`), .npy out: a structured array of (id <i4,
-/// t <f4|<f8) records, or a '|u1' array of 1/0 for occlusion; precision = the rays' dtype.
+/// .npy rays (header already read into `rays`); answers in the rays' own precision.
 [[nodiscard]] std::optional<std::string> cast_npy(const CastJob& job, const scenefile::NpyRays& rays);
 
 }  // namespace lanecast::cli

@@ -33,7 +33,7 @@ private:
 
 /// `render`: a scene through its view plane to a PNG (and optionally the hits as CSV).
 [[nodiscard]] std::unique_ptr<Command> add_render_command(CLI::App& app);
-/// `cast`: rays from a CSV file to hits as CSV, through the stream entry point.
+/// `cast`: rays (CSV or .npy) to answers (CSV or .npy), through the stream entry point.
 [[nodiscard]] std::unique_ptr<Command> add_cast_command(CLI::App& app);
 /// `scenes`: one line per built-in scene.
 [[nodiscard]] std::unique_ptr<Command> add_scenes_command(CLI::App& app);

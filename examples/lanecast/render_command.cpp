@@ -2,12 +2,13 @@
 #include "camera_options.hpp"
 #include "choices.hpp"
 #include "commands.hpp"
+#include "formats.hpp"
+#include "render_hits.hpp"
 #include "render_view.hpp"
 
 #include <lanecast/render.hpp>
 #include <lanecast/scenefile/output.hpp>
 #include <lanecast/scenefile/png_writer.hpp>
-#include <lanecast/scenefile/rays_csv.hpp>
 #include <lanecast/scenefile/same_file.hpp>
 
 #include <algorithm>
@@ -56,7 +57,10 @@ public:
         cmd.add_option("--vres", view_.vres, "override the view plane's rows")->check(CLI::Range(1, kMaxResolution));
         cmd.add_option("--pixel-size", view_.pixel_size, "override the pixel size")->check(positive_finite());
         camera_.add_to(cmd);
-        cmd.add_option("--hits", hits_, "also write id,t per pixel (bottom row first) to this CSV file (- = stdout)");
+        cmd.add_option("--hits", hits_, "also write id,t per pixel (bottom row first) to this file (- = stdout)");
+        hits_format_ = cmd.add_option("--hits-format", hits_format_name_,
+                                      "csv or npy: (vres, hres) records (default: npy for --hits *.npy, else csv)")
+                           ->check(CLI::IsMember({"csv", "npy"}));
         cmd.add_option("--repeat", repeat_, "render N times and report the best time")
             ->check(CLI::Range(1, 1000000))->capture_default_str();
         cmd.add_flag("--quiet", quiet_, "print nothing on success");
@@ -64,6 +68,7 @@ public:
     }
 
     int run() const override {
+        const auto wall_start = std::chrono::steady_clock::now();
         if (output_ == "-" && hits_ == "-") return fail("-o - and --hits -: only one output can be standard output");
         const auto loaded = load_and_build(scene_);
         if (!loaded) return fail(loaded.error());
@@ -72,6 +77,11 @@ public:
         if (const std::string err = check_pixel_count(rv); !err.empty()) return fail(err);
         const ViewPlane& view = rv.view;
         const std::string png_path = output_.empty() ? desc.name + ".png" : output_;
+        if (const std::string err = check_extension(png_path, "PNG", "render"); !err.empty()) return fail(err);
+        const std::optional<Format> given =
+            hits_format_->count() > 0 ? std::optional(to_format(hits_format_name_)) : std::nullopt;
+        const auto hits_format = answers_format(hits_, given, "--hits-format " + hits_format_name_, "--hits");
+        if (!hits_.empty() && !hits_format) return fail(hits_format.error());
         // Both would be committed to one file and only the last would survive.
         if (!hits_.empty() && scenefile::same_file(png_path, hits_))
             return fail(hits_ + ": --hits names the same file as -o " + png_path + " (each output needs its own file)");
@@ -124,13 +134,7 @@ public:
 
         if (auto err = scenefile::write_png(png->stream(), image, png->name())) return fail(*err);
         if (hits) {
-            std::string text;
-            try {
-                text = scenefile::format_hits(frame.id, frame.t);
-            } catch (const std::bad_alloc&) {
-                return fail(hits->name() + ": out of memory formatting the hits");
-            }
-            if (auto err = hits->write(text.data(), text.size())) return fail(*err);
+            if (auto err = write_hits(*hits, *hits_format, frame, options.precision == Precision::f32)) return fail(*err);
             if (auto err = hits->commit()) return fail(*err);
         }
         if (auto err = png.value().commit()) return fail(*err);
@@ -140,9 +144,9 @@ public:
         std::FILE* report = png->is_stdout() || (hits && hits->is_stdout()) ? stderr : stdout;
         const double rays = double(view.hres) * double(view.vres);
         const std::string runs = repeat_ == 1 ? "1 render" : "best of " + std::to_string(repeat_) + " renders";
-        std::fprintf(report, "%s: %dx%d, %s, %.0f rays in %.3f ms (%s), %.1f Mrays/s -> %s\n", desc.name.c_str(),
-                     view.hres, view.vres, scene_.precision.c_str(), rays, best * 1e3, runs.c_str(),
-                     rays / best * 1e-6, png->name().c_str());
+        std::fprintf(report, "%s: %dx%d, %s, %.0f rays in %.3f ms (%s), %.1f Mrays/s; %.3f ms in all -> %s\n",
+                     desc.name.c_str(), view.hres, view.vres, scene_.precision.c_str(), rays, best * 1e3, runs.c_str(),
+                     rays / best * 1e-6, seconds_since(wall_start) * 1e3, png->name().c_str());
         return std::fflush(report) == 0 ? 0 : fail("cannot write to standard output");
     }
 
@@ -155,6 +159,8 @@ private:
     ViewOverrides view_;
     CameraOptions camera_;
     std::string hits_;
+    CLI::Option* hits_format_ = nullptr;
+    std::string hits_format_name_ = "csv";
     int repeat_ = 1;
     bool quiet_ = false;
     bool no_binning_ = false;

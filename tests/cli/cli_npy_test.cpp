@@ -79,8 +79,8 @@ TEST_F(CliTest, NpyAnswersEqualCsvAnswersExactly) {
         EXPECT_TRUE(records_as_lines(parts.data, single ? 4 : 8) == expected);
         EXPECT_NE(expected.find("-1,inf"), std::string::npos);  // both hits and misses occur
         EXPECT_NE(expected.find("\n9,"), std::string::npos);
-        // Standard input and output give the same bytes.
-        const auto piped = run("cast --scene chapter3-opener --rays - --format npy < rays.npy");
+        // Standard input and output give the same bytes (npy to standard output when asked).
+        const auto piped = run("cast --scene chapter3-opener --rays - --output-format npy < rays.npy");
         ASSERT_EQ(piped.status, 0) << piped.err;
         EXPECT_TRUE(piped.out == read_file(dir.file("hits.npy")));
     }

@@ -41,7 +41,7 @@ TEST_F(CliTest, RenderWithoutArgumentsMakesTheChapterOpener) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
     EXPECT_TRUE(std::regex_match(r.out, std::regex("chapter3-opener: 400x400, float, 160000 rays in [0-9.]+ ms \\(1 render\\), "
-                                                   "[0-9.]+ Mrays/s -> chapter3-opener\\.png\n")))
+                                                   "[0-9.]+ Mrays/s; [0-9.]+ ms in all -> chapter3-opener\\.png\n")))
         << r.out;
     EXPECT_EQ(png_header_size(read_file(dir.file("chapter3-opener.png"))), (Size{400, 400}));
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"chapter3-opener.png"});

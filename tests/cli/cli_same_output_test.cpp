@@ -52,7 +52,7 @@ TEST_F(CliSameOutput, ADanglingLinkToTheOtherNewFileIsRefused) {
 
 TEST_F(CliSameOutput, AnotherSpellingOfANewPathIsRefused) {
     std::filesystem::create_directory(dir.file("sub"));
-    expect_refused("sub/../x.png", "./x.png");
+    expect_refused("sub/../x.out", "./x.out");
     EXPECT_EQ(dir.entries(), Names{"sub"});
 }
 
