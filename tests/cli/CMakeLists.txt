@@ -29,6 +29,8 @@ if(TARGET lanecast)
     cli_sphere_array_test.cpp
     cli_pipe_test.cpp
     cli_npy_test.cpp
+    cli_formats_test.cpp
+    cli_progress_test.cpp
     cli_memory_test.cpp
     cli_camera_test.cpp
     cli_query_test.cpp

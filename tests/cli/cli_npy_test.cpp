@@ -4,10 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdint>
-#include <cstdlib>
-#include <cstring>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,46 +11,14 @@ namespace {
 
 using lanecast::testing::CliTest;
 using lanecast::testing::csv_text;
+using lanecast::testing::normalized;
+using lanecast::testing::records_as_lines;
 using lanecast::testing::random_rays;
 using lanecast::testing::rays_dict;
 using lanecast::testing::npy_file;
 using lanecast::testing::npy_floats;
 using lanecast::testing::npy_split;
 using lanecast::testing::read_file;
-
-/// The records of a hits .npy as "id,t" lines, t printed exactly (%.17g of the widened value).
-std::string records_as_lines(const std::string& data, std::size_t t_size) {
-    std::string out;
-    char line[64];
-    for (std::size_t at = 0; at + 4 + t_size <= data.size(); at += 4 + t_size) {
-        std::int32_t id = 0;
-        std::memcpy(&id, data.data() + at, 4);
-        double t = 0;
-        if (t_size == 4) {
-            float f = 0;
-            std::memcpy(&f, data.data() + at + 4, 4);
-            t = f;
-        } else {
-            std::memcpy(&t, data.data() + at + 4, 8);
-        }
-        std::snprintf(line, sizeof line, "%d,%.17g\n", id, t);
-        out += line;
-    }
-    return out;
-}
-
-/// The CSV answers re-printed as "%d,%.17g" so both sides use one format.
-std::string normalized(const std::string& csv) {
-    std::string out;
-    char line[64];
-    std::istringstream in(csv);
-    for (std::string l; std::getline(in, l);) {
-        const auto comma = l.find(',');
-        std::snprintf(line, sizeof line, "%d,%.17g\n", std::atoi(l.c_str()), std::strtod(l.c_str() + comma + 1, nullptr));
-        out += line;
-    }
-    return out;
-}
 
 TEST_F(CliTest, NpyAnswersEqualCsvAnswersExactly) {
     const std::uint64_t seed = 20261215;

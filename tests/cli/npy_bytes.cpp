@@ -3,7 +3,9 @@
 #include <lanecast/scenefile/random_scene.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <sstream>
 
 namespace lanecast::testing {
 
@@ -67,6 +69,38 @@ std::string csv_text(const std::vector<double>& values, std::size_t columns) {
 std::string rays_dict(const char* descr, std::size_t rows, std::size_t columns) {
     return "{'descr': '" + std::string(descr) + "', 'fortran_order': False, 'shape': (" + std::to_string(rows) +
            ", " + std::to_string(columns) + "), }";
+}
+
+std::string records_as_lines(const std::string& data, std::size_t t_size) {
+    std::string out;
+    char line[64];
+    for (std::size_t at = 0; at + 4 + t_size <= data.size(); at += 4 + t_size) {
+        std::int32_t id = 0;
+        std::memcpy(&id, data.data() + at, 4);
+        double t = 0;
+        if (t_size == 4) {
+            float f = 0;
+            std::memcpy(&f, data.data() + at + 4, 4);
+            t = f;
+        } else {
+            std::memcpy(&t, data.data() + at + 4, 8);
+        }
+        std::snprintf(line, sizeof line, "%d,%.17g\n", id, t);
+        out += line;
+    }
+    return out;
+}
+
+std::string normalized(const std::string& csv) {
+    std::string out;
+    char line[64];
+    std::istringstream in(csv);
+    for (std::string l; std::getline(in, l);) {
+        const auto comma = l.find(',');
+        std::snprintf(line, sizeof line, "%d,%.17g\n", std::atoi(l.c_str()), std::strtod(l.c_str() + comma + 1, nullptr));
+        out += line;
+    }
+    return out;
 }
 
 }  // namespace lanecast::testing

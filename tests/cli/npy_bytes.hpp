@@ -31,4 +31,11 @@ struct NpyParts {
 /// The dict of a (rows, columns) rays array of dtype `descr` ("<f4" or "<f8").
 [[nodiscard]] std::string rays_dict(const char* descr, std::size_t rows, std::size_t columns);
 
+
+/// The records of a hits .npy's data as "id,t" lines, t printed as %.17g of the widened value
+/// (`t_size` 4 or 8).
+[[nodiscard]] std::string records_as_lines(const std::string& data, std::size_t t_size);
+/// CSV answers re-printed as "%d,%.17g" lines, so that both sides use one format.
+[[nodiscard]] std::string normalized(const std::string& csv);
+
 }  // namespace lanecast::testing
