@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -71,6 +72,27 @@ TEST(NpyHeader, WrittenHeaderIsPaddedTo64AndReadable) {
                                    0),
                   0u)
             << parts.dict;
+    }
+}
+
+TEST(NpyHeader, WrittenHeaderTakesAnyShapeAndAReservedSize) {
+    const std::vector<std::size_t> shape{37, 61};
+    const auto two = lanecast::testing::npy_split(npy_header("'|u1'", shape));
+    ASSERT_TRUE(two.ok);
+    EXPECT_EQ(two.dict.rfind("{'descr': '|u1', 'fortran_order': False, 'shape': (37, 61), }", 0), 0u) << two.dict;
+    // A header written before its row count is known has the length of any later one; the second
+    // dtype puts one row's header in 128 bytes and 2^64 − 1 rows' in 192.
+    for (const std::string descr :
+         {"[('id', '<i4'), ('t', '<f4')]", "[('id', '<i4'), ('t', '<f8'), ('point', '<f8', (3,))]"}) {
+        const std::size_t reserve = npy_header_reserve(descr);
+        EXPECT_EQ(reserve % 64, 0u);
+        for (std::size_t rows : {std::size_t(0), std::size_t(70000), ~std::size_t(0)}) {
+            const std::string h = npy_header(descr, rows, reserve);
+            EXPECT_EQ(h.size(), reserve) << descr;
+            const auto parts = lanecast::testing::npy_split(h);
+            ASSERT_TRUE(parts.ok);
+            EXPECT_NE(parts.dict.find("'shape': (" + std::to_string(rows) + ",)"), std::string::npos) << parts.dict;
+        }
     }
 }
 
