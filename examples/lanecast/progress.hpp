@@ -13,6 +13,7 @@ namespace lanecast::cli {
 /// Whether progress is shown: when asked (`--progress`) or stderr is a terminal, never `quiet`.
 [[nodiscard]] bool progress_wanted(bool asked, bool quiet);
 
+/// One run's progress reporter: counts the rays written and prints lines as it goes.
 class Progress {
 public:
     /// `enabled` false: prints nothing. `total`: the whole input in the units advance() counts
