@@ -11,8 +11,8 @@ namespace lanecast::detail {
 /// Spheres from which a scene's own BVH (Accel::automatic) renders faster than per-view
 /// binning (measured on random clouds, docs/performance.md "Views at scale"): orthographic
 /// views; pinhole views from outside the tree's top boxes; from inside them.
-inline constexpr std::size_t kCullOrthoFrom = 150000;
-inline constexpr std::size_t kCullOutsideFrom = 50000;
+inline constexpr std::size_t kCullOrthoFrom = 200000;
+inline constexpr std::size_t kCullOutsideFrom = 30000;
 inline constexpr std::size_t kCullInsideFrom = 1000;
 
 /// Whether the culled pass renders this view: a BVH (forced, or automatic and past the
