@@ -5,6 +5,7 @@
 #include <lanecast/scene.hpp>
 #include <lanecast/threads.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -73,6 +74,12 @@ struct RenderOptions {
     bool binning = true;   ///< cull by screen tiles, through the BVH at scale (same answers, faster)
     Camera camera{};       ///< orthographic by default
     RenderStats* stats = nullptr;  ///< when set, overwritten with the hit pass's counts
+    /// When set, read by the hit pass between rows of tiles (or regions): once it is true the
+    /// rest is skipped and the call returns as usual with the buffers partly written (what was
+    /// not reached keeps its earlier contents). For a host that cancels a long render from
+    /// another thread (the Python module on Ctrl-C, docs/design.md §16); the outputs of a
+    /// stopped render are to be discarded.
+    const std::atomic<bool>* stop = nullptr;
 };
 
 /// Why `camera` cannot render (one line, e.g. "camera: eye equals look_at"), or "" when it can.

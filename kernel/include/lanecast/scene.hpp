@@ -85,6 +85,11 @@ public:
     /// unsupported_isa, out_of_memory); build never throws.
     [[nodiscard]] Expected<Scene> build(Precisions p = Precisions::both) const;
 
+    /// The planes added so far, in the order added, as given (normals not normalized): what a
+    /// host needs to rebuild the same scene, since Scene::plane returns the normalized normal
+    /// and normalizing it again can change its last bits.
+    [[nodiscard]] std::span<const PlaneDesc> planes() const noexcept { return planes_; }
+
 private:
     // Descriptions by kind; slot_[id] is the index into spheres_, or into planes_ with bit 31
     // set (the layout the built scene keeps, so build copies instead of re-sorting).

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -20,16 +21,17 @@ namespace lanecast::detail {
 /// first and each tile's `spheres` are its run there; unbinned, every tile keeps
 /// tile.spheres. Work items are whole rows of tiles: a thread's pixels are then whole image
 /// rows, and no cache line of the outputs is written by two threads (8-pixel-wide tiles would
-/// share them).
+/// share them). Once `stop` (may be null) reads true, rows not yet started are skipped.
 template <class Tile, class Lists, class Fill>
 void render_tile_rows(const Tile& tile, const TileGrid& g, int tile_rows, int threads, std::vector<Lists>* rows,
-                      Fill&& fill, void (*kernel)(const Tile&)) {
+                      Fill&& fill, void (*kernel)(const Tile&), const std::atomic<bool>* stop) {
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         Tile tl = tile;
         Lists* const lists = rows != nullptr ? &(*rows)[std::size_t(omp_get_thread_num())] : nullptr;
 #pragma omp for schedule(dynamic, 1)
         for (int ty = 0; ty < g.ny; ++ty) {
+            if (stop != nullptr && stop->load(std::memory_order_relaxed)) continue;
             if (lists != nullptr) fill(ty, *lists);
             for (int tx = 0; tx < g.nx; ++tx) {
                 tl.c0 = tx * kTileCols, tl.r0 = ty * tile_rows;

@@ -125,7 +125,8 @@ void render_hits_culled(const Scene::Impl& m, const ViewPlane& vp, const RenderO
         CullCounters n;  // the thread's own: counted per node, so never in a line another thread writes
         void* const scratch = w.regions.data() + me * bytes;
 #pragma omp for schedule(dynamic, 1)
-        for (int g = 0; g < regions; ++g) fn(v, g, scratch, n);
+        for (int g = 0; g < regions; ++g)
+            if (out.stop == nullptr || !out.stop->load(std::memory_order_relaxed)) fn(v, g, scratch, n);
         w.counters[me] = n;
     }
     if (opt.stats == nullptr) return;

@@ -67,7 +67,7 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
                             out.t, out.id, out.palette8, out.rgb8};
     render_tile_rows(tile, g, kTileRows, threads, binning ? &v.rows : nullptr,
                      [&](int ty, TileLists<T, OrthoColumns>& row) { fill_row(g, v.lists, ty, row); },
-                     k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0]);
+                     k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0], out.stop);
 }
 
 template <class T>
@@ -76,6 +76,7 @@ void render_rows_coherent(const Scene::Impl& m, const ViewPlane& vp, int threads
     const T s = T(vp.pixel_size);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
     for (int r = 0; r < vp.vres; ++r) {
+        if (out.stop != nullptr && out.stop->load(std::memory_order_relaxed)) continue;
         CoherentPacket<T> p{};
         HitPacket<T> h;
         for (int c0 = 0; c0 < vp.hres; c0 += kPacketSize) {

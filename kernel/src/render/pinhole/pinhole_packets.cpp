@@ -28,6 +28,7 @@ void render_hits_pinhole_packets(const Scene::Impl& m, const ViewPlane& vp, cons
     const PinholeBasis<T> b = pinhole_basis<T>(cam, vp);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (threads > 1)
     for (int r = 0; r < vp.vres; ++r) {
+        if (out.stop != nullptr && out.stop->load(std::memory_order_relaxed)) continue;
         RayPacket<T> p;
         HitPacket<T> h;
         const T y = b.y_of(r);
