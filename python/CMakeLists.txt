@@ -15,7 +15,15 @@ pybind11_add_module(lanecast_python MODULE NO_EXTRAS
   src/ray_inputs.cpp
   src/py_scene.cpp
   src/queries.cpp
-  src/render_binding.cpp)
+  src/render_binding.cpp
+  src/render_outputs.cpp
+  src/camera_rays.cpp
+  src/camera_arg.cpp
+  src/cast_rays.cpp
+  src/scene_pickle.cpp
+  src/signals.cpp
+  src/paths.cpp
+  src/query_args.cpp)
 set_target_properties(lanecast_python PROPERTIES OUTPUT_NAME lanecast)
 target_link_libraries(lanecast_python PRIVATE lanecast::kernel lanecast::scenefile lanecast::warnings)
 target_compile_definitions(lanecast_python PRIVATE LANECAST_VERSION="${PROJECT_VERSION}")

@@ -1,4 +1,5 @@
-// The Python module `lanecast` (docs/design.md §16): Scene, load_scene, render, version, MAX_THREADS.
+// The Python module `lanecast` (docs/design.md §16): Scene, CastResult, load_scene, render,
+// camera_rays, version, MAX_THREADS.
 #include "py_scene.hpp"
 #include "render_binding.hpp"
 
@@ -19,7 +20,9 @@ PYBIND11_MODULE(lanecast, m) {
     lanecast::python::bind_scene(m);
     m.def("load_scene", &lanecast::python::scene_from_file, "path"_a, "quadratic"_a = "stable",
           "precisions"_a = "both",
-          "A scene file (the JSON format of `lanecast render --scene`) or a built-in scene name "
-          "('chapter3-opener', ...). Raises ValueError with the loader's message.");
+          "A scene file (the JSON format of `lanecast render --scene`; path a str or os.PathLike such as "
+          "pathlib.Path) or a built-in scene name ('chapter3-opener', ...). Its view plane and camera "
+          "are the defaults of render and camera_rays. Raises ValueError with the loader's message.");
     lanecast::python::bind_render(m);
+    lanecast::python::bind_camera_rays(m);
 }

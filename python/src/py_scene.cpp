@@ -2,6 +2,7 @@
 
 #include "arrays.hpp"
 #include "names.hpp"
+#include "paths.hpp"
 
 #include <scenefile/builtin_scenes.hpp>
 #include <scenefile/scene_file.hpp>
@@ -46,17 +47,28 @@ PyScene scene_from_arrays(py::handle spheres, py::handle planes, py::handle colo
         builder.add(PlaneDesc{{p(i, 0), p(i, 1), p(i, 2)}, {p(i, 3), p(i, 4), p(i, 5)}, color(n + i)});
     auto built = builder.build(to_precisions(precisions));
     if (!built) throw py::value_error(built.error());
-    return PyScene{std::move(built).value(), ViewPlane{}, "arrays"};
+    const auto given = builder.planes();
+    return PyScene{std::move(built).value(), ViewPlane{}, "arrays", Camera{}, {given.begin(), given.end()}};
 }
 
-PyScene scene_from_file(const std::string& path, const std::string& quadratic, const std::string& precisions) {
+PyScene scene_from_file(py::handle path, const std::string& quadratic, const std::string& precisions) {
     const Quadratic q = to_quadratic(quadratic);
     const Precisions p = to_precisions(precisions);
-    auto desc = scenefile::load_scene(path);
+    auto desc = scenefile::load_scene(path_text(path, "path"));
     if (!desc) throw py::value_error(desc.error());
     auto built = scenefile::build_scene(*desc, p, q);
     if (!built) throw py::value_error(built.error());
-    return PyScene{std::move(built).value(), desc->view, desc->name};
+    const auto given = desc->builder.planes();
+    return PyScene{std::move(built).value(), desc->view, desc->name, desc->camera, {given.begin(), given.end()}};
+}
+
+std::string quadratic_name(const Scene& scene) {
+    return scene.quadratic() == Quadratic::textbook ? "textbook" : "stable";
+}
+
+std::string precisions_name(const Scene& scene) {
+    if (!scene.supports_double()) return "float";
+    return scene.supports_float() ? "both" : "double";
 }
 
 }  // namespace lanecast::python

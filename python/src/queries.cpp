@@ -1,11 +1,10 @@
 // Scene.intersect and Scene.occluded: the kernel's in-place stream API on the caller's arrays,
-// the GIL released while rays are cast (docs/design.md §16).
+// cast in interruptible chunks with the GIL released (docs/design.md §16).
 #include "names.hpp"
 #include "parallel_cast.hpp"
 #include "py_scene.hpp"
+#include "query_args.hpp"
 #include "ray_inputs.hpp"
-
-#include <lanecast/threads.hpp>
 
 #include <pybind11/numpy.h>
 
@@ -13,21 +12,6 @@
 
 namespace lanecast::python {
 namespace {
-
-/// ValueError for a kernel status, e.g. "precision='float': the scene was not built for this precision".
-template <class T>
-[[noreturn]] void raise_status(Status status) {
-    const char* argument = status != Status::unsupported_precision ? ""
-                           : sizeof(T) == sizeof(float)           ? "precision='float': "
-                                                                  : "precision='double': ";
-    throw py::value_error(std::string(argument) + to_string(status));
-}
-
-/// The count, validated as the library's RenderOptions::threads is (check_threads).
-unsigned thread_count(int threads) {
-    if (std::string why = check_threads(threads); !why.empty()) throw py::value_error(why);
-    return static_cast<unsigned>(threads);
-}
 
 template <class T>
 py::tuple intersect_as(const PyScene& self, py::handle origins, py::handle directions, py::handle tmin,
@@ -37,16 +21,12 @@ py::tuple intersect_as(const PyScene& self, py::handle origins, py::handle direc
     py::array_t<std::int32_t> ids(count);
     py::array_t<T> t(count);
     HitStream<T> hits{t.mutable_data(), ids.mutable_data()};
-    Status status;
-    {
-        py::gil_scoped_release release;
-        status = split_over_threads(in.stream.count, threads, [&](std::size_t begin, std::size_t end) {
-            HitStream<T> part = hits;
-            part.t += begin, part.id += begin;
-            return self.scene.intersect(slice(in.stream, begin, end), part);
-        });
-    }
-    if (status != Status::ok) raise_status<T>(status);
+    const Status status = cast_in_chunks(in.stream.count, threads, [&](std::size_t begin, std::size_t end) {
+        HitStream<T> part = hits;
+        part.t += begin, part.id += begin;
+        return self.scene.intersect(slice(in.stream, begin, end), part);
+    });
+    if (status != Status::ok) raise_status(status, sizeof(T) == sizeof(float));
     return py::make_tuple(ids, t);
 }
 
@@ -57,14 +37,10 @@ py::array occluded_as(const PyScene& self, py::handle origins, py::handle direct
     py::array_t<bool> out(static_cast<py::ssize_t>(in.stream.count));
     static_assert(sizeof(bool) == sizeof(std::uint8_t));
     auto* bytes = reinterpret_cast<std::uint8_t*>(out.mutable_data());
-    Status status;
-    {
-        py::gil_scoped_release release;
-        status = split_over_threads(in.stream.count, threads, [&](std::size_t begin, std::size_t end) {
-            return self.scene.occluded(slice(in.stream, begin, end), bytes + begin);
-        });
-    }
-    if (status != Status::ok) raise_status<T>(status);
+    const Status status = cast_in_chunks(in.stream.count, threads, [&](std::size_t begin, std::size_t end) {
+        return self.scene.occluded(slice(in.stream, begin, end), bytes + begin);
+    });
+    if (status != Status::ok) raise_status(status, sizeof(T) == sizeof(float));
     return out;
 }
 
@@ -72,14 +48,14 @@ py::array occluded_as(const PyScene& self, py::handle origins, py::handle direct
 
 void bind_scene(py::module_& m) {
     using namespace pybind11::literals;
-    py::class_<PyScene>(m, "Scene", R"(An immutable scene of spheres and planes (docs/design.md §16).
+    py::class_<PyScene> scene(m, "Scene", R"(An immutable scene of spheres and planes (docs/design.md §16).
 
 Scene(spheres, planes=None, colors=None, epsilon=1e-6, quadratic="stable", precisions="both")
 spheres: (N, 4) cx, cy, cz, r; planes: (M, 6) px, py, pz, nx, ny, nz; colors: (N + M, 3)
 (default white). Object ids: spheres 0..N-1, then planes N..N+M-1. quadratic: "stable" or
 "textbook"; precisions: "both", "float" or "double". Raises ValueError on a wrong shape or
-dtype, or with the kernel's validation message.)")
-        .def(py::init(&scene_from_arrays), "spheres"_a, "planes"_a = py::none(), "colors"_a = py::none(),
+dtype, or with the kernel's validation message. Scenes pickle (by their objects and settings).)");
+    scene.def(py::init(&scene_from_arrays), "spheres"_a, "planes"_a = py::none(), "colors"_a = py::none(),
              "epsilon"_a = 1e-6, "quadratic"_a = "stable", "precisions"_a = "both")
         .def(
             "intersect",
@@ -90,7 +66,7 @@ dtype, or with the kernel's validation message.)")
                                                                  : intersect_as<double>(self, o, d, tmin, tmax, n);
             },
             "origins"_a, "directions"_a, "tmin"_a = py::none(), "tmax"_a = py::none(), "precision"_a = "float",
-            "threads"_a = 1,
+            "threads"_a = 0,
             R"(Nearest hit of each ray: (ids, t), int32 and float32 (precision="float") or float64
 (precision="double") arrays of shape (R,); -1 and inf on a miss.
 
@@ -98,8 +74,12 @@ origins, directions: (R, 3) arrays. Arrays already of the query's dtype are read
 rows, or rows of a wider array such as rays[:, :3] and rays[:, 3:] of an (R, 6) array); other real
 dtypes are converted first (a copy: float64 rays in a float query are rounded to nearest float).
 tmin, tmax: None (the scene's epsilon, +inf), a scalar or an (R,) array; a root counts only if
-tmin < t < tmax. threads: split the rays over this many threads (0 = all cores); the answers do not
-depend on it. The GIL is released while rays are cast.)")
+tmin < t < tmax. threads: split the rays over this many threads, 0 (all cores, the default) to
+lanecast.MAX_THREADS; the answers do not depend on it.
+
+The GIL is released while rays are cast, in chunks of 16384 rays; between chunks the calling thread
+runs Python's signal handlers, so Ctrl-C raises KeyboardInterrupt within about one chunk's time. The
+call then returns nothing: its inputs are only read and the partly written results are dropped.)")
         .def(
             "occluded",
             [](const PyScene& self, py::handle o, py::handle d, py::handle tmin, py::handle tmax,
@@ -109,8 +89,9 @@ depend on it. The GIL is released while rays are cast.)")
                                                                  : occluded_as<double>(self, o, d, tmin, tmax, n);
             },
             "origins"_a, "directions"_a, "tmin"_a = py::none(), "tmax"_a = py::none(), "precision"_a = "float",
-            "threads"_a = 1,
-            "Whether each ray hits anything with tmin < t < tmax: a bool array of shape (R,). Arguments as intersect.")
+            "threads"_a = 0,
+            "Whether each ray hits anything with tmin < t < tmax: a bool array of shape (R,). Arguments, "
+            "threads and Ctrl-C (KeyboardInterrupt, nothing returned) as intersect.")
         .def("describe", [](const PyScene& self) { return self.scene.describe(); },
              "The kernel variant chosen at build time, e.g. 'isa=avx512 quadratic=stable objects=35 ...'.")
         .def("__len__", [](const PyScene& self) { return self.scene.size(); }, "The number of objects.")
@@ -123,6 +104,8 @@ depend on it. The GIL is released while rays are cast.)")
             return "<lanecast.Scene '" + self.name + "': " + std::to_string(self.scene.sphere_count()) +
                    " spheres, " + std::to_string(self.scene.plane_count()) + " planes>";
         });
+    bind_cast_rays(scene, m);
+    bind_pickle(scene);
 }
 
 }  // namespace lanecast::python
