@@ -69,8 +69,9 @@ CastResult cast_as(const PyScene& self, py::handle rays_object, bool want_points
     auto columns = [&](py::ssize_t first, py::ssize_t last) { return rays[py::make_tuple(all, py::slice(first, last, 1))]; };
     auto column = [&](py::ssize_t c) { return rays[py::make_tuple(all, py::int_(c))]; };
     const bool bounded = rays.shape(1) == 8;
-    const RayInputs<T> in = ray_inputs<T>(columns(0, 3), columns(3, 6), bounded ? column(6) : py::none(),
-                                          bounded ? column(7) : py::none());
+    const py::object tmin = bounded ? py::object(column(6)) : py::object(py::none());
+    const py::object tmax = bounded ? py::object(column(7)) : py::object(py::none());
+    const RayInputs<T> in = ray_inputs<T>(columns(0, 3), columns(3, 6), tmin, tmax);
     const auto count = static_cast<py::ssize_t>(in.stream.count);
     py::array_t<std::int32_t> ids(count);
     py::array_t<T> t(count);

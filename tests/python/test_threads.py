@@ -15,6 +15,13 @@ def test_one_documented_maximum():
     assert lanecast.MAX_THREADS == 1024
 
 
+def test_one_default_all_cores():
+    """threads=0 (all cores) is the default of every call that casts rays."""
+    for call in (lanecast.render, lanecast.Scene.intersect, lanecast.Scene.occluded, lanecast.Scene.cast_rays):
+        signature = call.__doc__.split("\n")[0]
+        assert "threads: int = 0" in signature, signature
+
+
 # In a child under RLIMIT_AS (1 GB: a few hundred threads' stacks), so that a count let through
 # by mistake fails to start its threads there instead of loading the machine.
 OUT_OF_RANGE = textwrap.dedent("""
@@ -24,7 +31,9 @@ OUT_OF_RANGE = textwrap.dedent("""
     threads = int(sys.argv[1])
     scene = lanecast.load_scene("fig3-18-red-sphere")
     o, d = np.array([[0.0, 0.0, 200.0]]), np.array([[0.0, 0.0, -1.0]])
-    for call in (lambda: lanecast.render(scene, threads=threads), lambda: scene.intersect(o, d, threads=threads)):
+    for call in (lambda: lanecast.render(scene, threads=threads), lambda: scene.intersect(o, d, threads=threads),
+                 lambda: scene.occluded(o, d, threads=threads),
+                 lambda: scene.cast_rays(np.hstack([o, d]), threads=threads)):
         try:
             call()
             print("no exception")
@@ -46,7 +55,7 @@ def test_a_thread_count_out_of_range_raises_and_the_interpreter_goes_on(threads)
     done = run_python(OUT_OF_RANGE, threads, prefix=["prlimit", "--as=1000000000"])
     assert done.returncode == 0, done.stderr
     message = f"ValueError: threads: must be from 0 (all cores) to 1024, got {threads}"
-    assert done.stdout.splitlines() == [message, message, "then [255, 0, 0]"], done.stdout + done.stderr
+    assert done.stdout.splitlines() == [message] * 4 + ["then [255, 0, 0]"], done.stdout + done.stderr
 
 
 # Run as "nobody" under RLIMIT_NPROC = 1 (root is exempt from the limit): the first line says
