@@ -51,11 +51,14 @@ def test_orthographic_origins_follow_the_documented_formula():
     x = s * (np.arange(5) - 2.5 + 0.5).astype(np.float32)
     y = s * (np.arange(4)[::-1] - 2.0 + 0.5).astype(np.float32)
     assert rays.dtype == np.float32 and rays.shape == (4, 5, 6)
-    assert same_bits(rays[..., 0], np.broadcast_to(x, (4, 5))) and same_bits(rays[..., 1], np.broadcast_to(y[:, None], (4, 5)))
+    assert same_bits(rays[..., 0], np.broadcast_to(x, (4, 5)))
+    assert same_bits(rays[..., 1], np.broadcast_to(y[:, None], (4, 5)))
     assert np.all(rays[..., 2] == 7) and np.all(rays[..., 3:] == [0, 0, -1])
 
 
-@pytest.mark.parametrize("name, ids", [("fig3-20-two-spheres-plane", {0, 1, 2}), ("chapter3-opener", set(range(-1, 35)) - {12})])  # sphere 12 is hidden
+# chapter3-opener's sphere 12 is hidden behind others.
+@pytest.mark.parametrize("name, ids", [("fig3-20-two-spheres-plane", {0, 1, 2}),
+                                       ("chapter3-opener", set(range(-1, 35)) - {12})])
 def test_render_outputs_are_the_frames_buffers(name, ids):
     scene = lanecast.load_scene(SCENES / f"{name}.json")
     out = lanecast.render(scene, outputs=("rgb", "ids", "t"), precision="double")

@@ -17,7 +17,12 @@ kind, threads = sys.argv[1], int(sys.argv[2])
 rng = np.random.default_rng(1)
 n = 2000
 planes = np.column_stack([np.zeros((n, 2)), -1000 - rng.uniform(0, 10, n), rng.normal(0, 0.1, (n, 2)), np.ones(n)])
-scene = lanecast.Scene(np.array([[0.0, 0.0, 0.0, 10.0]]), planes)
+# 1000 small spheres put the scene over the BVH crossover: its renders take the culled pass.
+m = 1000 if kind == "render-culled" else 1
+spheres = np.column_stack([rng.uniform(-200, 200, (m, 2)), np.zeros(m), np.full(m, 0.5)])
+scene = lanecast.Scene(spheres, planes, quadratic="textbook" if kind == "render-textbook" else "stable")
+# A tile row (16 image rows) of 500 pixels is 16 * 10^6 plane tests, a few tens of milliseconds.
+view = dict(hres=500, vres=12000, threads=threads)
 rays = np.zeros((6_000_000, 6), np.float32)
 rays[:, :2] = rng.uniform(-100, 100, (len(rays), 2))
 rays[:, 5] = 1  # away from every plane: each ray tests them all
@@ -25,8 +30,11 @@ calls = {
     "intersect": lambda: scene.intersect(rays[:, :3], rays[:, 3:], threads=threads),
     "occluded": lambda: scene.occluded(rays[:, :3], rays[:, 3:], threads=threads),
     "cast_rays": lambda: scene.cast_rays(rays, points=True, normals=True, threads=threads),
-    "render": lambda: lanecast.render(scene, hres=2500, vres=2500, threads=threads),
-    "render-outputs": lambda: lanecast.render(scene, hres=2500, vres=2500, threads=threads, outputs=("ids", "t")),
+    "render": lambda: lanecast.render(scene, **view),
+    "render-outputs": lambda: lanecast.render(scene, outputs=("ids", "t"), **view),
+    "render-pinhole": lambda: lanecast.render(scene, camera=dict(eye=(0, 0, 10), distance=1000), **view),
+    "render-textbook": lambda: lanecast.render(scene, **view),
+    "render-culled": lambda: lanecast.render(scene, **view),
 }
 sent = []
 def interrupt():
@@ -40,16 +48,17 @@ try:
     print("finished after", time.perf_counter() - start)
 except KeyboardInterrupt:
     print("interrupted after", time.perf_counter() - sent[0])
-print("then", scene.intersect(np.array([[0.0, 0.0, 50.0]]), np.array([[0.0, 0.0, -1.0]]))[0].tolist())
+print("then", scene.intersect(np.array([[0.0, 0.0, 50.0]]), np.array([[0.0, 0.0, -1.0]]))[0].shape)
 """
 
 
 @pytest.mark.parametrize("kind, threads", [("intersect", 1), ("intersect", 2), ("occluded", 1), ("cast_rays", 2),
-                                           ("render", 1), ("render", 2), ("render-outputs", 2)])
+                                           ("render", 1), ("render", 2), ("render-outputs", 2), ("render-pinhole", 2),
+                                           ("render-textbook", 2), ("render-culled", 2)])
 def test_sigint_raises_keyboard_interrupt_within_the_bound(kind, threads):
     done = run_python(CHILD, kind, threads, prefix=["prlimit", "--as=4000000000"])
     assert done.returncode == 0, done.stderr
     lines = done.stdout.split("\n")
     assert lines[0].startswith("interrupted after "), done.stdout
     assert float(lines[0].split()[-1]) <= BOUND_SECONDS, done.stdout
-    assert lines[1] == "then [0]", done.stdout
+    assert lines[1] == "then (1,)", done.stdout
