@@ -4,9 +4,10 @@
 
 The rays are a dask array of shape (R, 6) (ox, oy, oz, dx, dy, dz), generated chunk by chunk on
 the workers from (seed, first row of the chunk), so no ray crosses the network and any chunking
-of the same rays gives the same rays. Each worker process builds the scene once, when the
-SceneOnWorker plugin is registered (the scene file's text travels with the plugin: workers need
-no shared file system). The hits are reduced to a count per object; with --out, the (R,) hits
+of the same rays gives the same rays. The scene is loaded here and scattered to every worker
+once (lanecast.Scene pickles by its objects and settings, and the copy gives the same answers
+bit for bit): workers need no shared file system, and every task of a worker uses its one copy.
+The hits are reduced to a count per object; with --out, the (R,) hits
 (`id` int32, `t` float32 or float64) are also written as a numpy stack (one .npy file per
 chunk, dask.array.from_npy_stack reads it back; on a real cluster --out must be a directory
 every worker can write).
@@ -21,36 +22,18 @@ import time
 
 import dask.array as da
 import numpy as np
-from distributed import Client, LocalCluster, WorkerPlugin, get_worker
+from distributed import Client, LocalCluster, get_worker
 
 import lanecast
 
-PLUGIN = "lanecast-scene"
 
-
-class SceneOnWorker(WorkerPlugin):
-    """The scene, built once per worker process (setup runs when the plugin is registered and
-    on every worker that joins later), and the seconds the worker spent inside ray tasks."""
-
-    name = PLUGIN
-
-    def __init__(self, scene, scene_text, quadratic):
-        self.scene_name, self.scene_text, self.quadratic = scene, scene_text, quadratic
-        self.scene, self.builds, self.task_seconds = None, 0, 0.0
-
-    def setup(self, worker):
-        self.scene = build_scene(self.scene_name, self.scene_text, self.quadratic,
-                                 pathlib.Path(worker.local_directory))
-        self.builds += 1
-
-
-def build_scene(name, text, quadratic, directory):
-    """A built-in scene by name, or the scene file's text written to `directory` and loaded."""
-    if text is None:
-        return lanecast.load_scene(name, quadratic=quadratic)
-    path = directory / "lanecast-scene.json"
-    path.write_text(text)
-    return lanecast.load_scene(str(path), quadratic=quadratic)
+def worker_stats():
+    """This worker's tally, kept on the Worker object: the Scene objects its tasks were given
+    (by id: one when the scattered scene is shared) and the seconds spent inside ray tasks."""
+    worker = get_worker()
+    if not hasattr(worker, "lanecast_stats"):
+        worker.lanecast_stats = {"scenes": set(), "task_seconds": 0.0}
+    return worker.lanecast_stats
 
 
 def block_rays(seed, start, count, window, zw):
@@ -72,8 +55,9 @@ def hit_dtype(precision):
 
 def cast_block(scene, rays, precision):
     """The hits of an (n, 6) block as a structured (n,) array. rays[:, :3] and rays[:, 3:] are
-    read in place (row stride 6) by a double query; a float query rounds them to float first."""
-    ids, t = scene.intersect(rays[:, :3], rays[:, 3:], precision=precision)
+    read in place (row stride 6) by a double query; a float query rounds them to float first.
+    One thread: Dask runs as many tasks at once as the workers have threads."""
+    ids, t = scene.intersect(rays[:, :3], rays[:, 3:], precision=precision, threads=1)
     hits = np.empty(len(rays), dtype=hit_dtype(precision))
     hits["id"], hits["t"] = ids, t
     return hits
@@ -83,15 +67,16 @@ def _worker_rays(block_info=None, seed=0, window=100.0, zw=100.0):
     start, stop = block_info[None]["array-location"][0]
     begin = time.perf_counter()
     rays = block_rays(seed, start, stop - start, window, zw)
-    get_worker().plugins[PLUGIN].task_seconds += time.perf_counter() - begin
+    worker_stats()["task_seconds"] += time.perf_counter() - begin
     return rays
 
 
-def _worker_cast(rays, precision="float"):
-    plugin = get_worker().plugins[PLUGIN]
+def _worker_cast(rays, scene, precision="float"):
+    stats = worker_stats()
     begin = time.perf_counter()
-    hits = cast_block(plugin.scene, rays, precision)
-    plugin.task_seconds += time.perf_counter() - begin
+    hits = cast_block(scene, rays, precision)
+    stats["task_seconds"] += time.perf_counter() - begin
+    stats["scenes"].add(id(scene))
     return hits
 
 
@@ -102,18 +87,21 @@ def ray_array(total, chunk, seed, window, zw):
                          seed=seed, window=window, zw=zw)
 
 
-def _plugin_stats(dask_worker):
-    plugin = dask_worker.plugins[PLUGIN]
-    return plugin.builds, plugin.task_seconds
+def _stats(dask_worker, key):
+    """(Scene objects on this worker: its scattered copy and those its tasks saw, seconds in tasks)."""
+    stats = getattr(dask_worker, "lanecast_stats", {"scenes": set(), "task_seconds": 0.0})
+    scenes = stats["scenes"] | ({id(dask_worker.data[key])} if key in dask_worker.data else set())
+    return len(scenes), stats["task_seconds"]
 
 
 def run(client, args):
-    """Registers the scene plugin, casts, reduces (and writes); returns a dict of results."""
-    text = pathlib.Path(args.scene).read_text() if args.scene.endswith(".json") else None
-    scene = build_scene(args.scene, text, args.quadratic, pathlib.Path("."))  # checks it, counts objects
-    client.register_worker_plugin(SceneOnWorker(args.scene, text, args.quadratic), name=PLUGIN)
+    """Loads the scene, scatters it to every worker, casts, reduces (and writes); returns a dict
+    of results."""
+    scene = lanecast.load_scene(pathlib.Path(args.scene) if args.scene.endswith(".json") else args.scene,
+                                quadratic=args.quadratic)
+    shipped = client.scatter(scene, broadcast=True)  # pickled once, one copy per worker
     rays = ray_array(args.rays, args.chunk, args.seed, args.window, args.zw)
-    hits = rays.map_blocks(_worker_cast, drop_axis=1, dtype=hit_dtype(args.precision),
+    hits = rays.map_blocks(_worker_cast, shipped, drop_axis=1, dtype=hit_dtype(args.precision),
                            meta=np.empty((0,), hit_dtype(args.precision)), precision=args.precision)
     begin = time.perf_counter()
     if args.out:
@@ -121,12 +109,12 @@ def run(client, args):
         da.to_npy_stack(args.out, hits, axis=0)
     counts = da.bincount(hits["id"] + 1, minlength=len(scene) + 1).compute()
     wall = time.perf_counter() - begin
-    stats = client.run(_plugin_stats)
-    builds = sorted(b for b, _ in stats.values())
+    stats = client.run(_stats, key=shipped.key)
+    copies = sorted(c for c, _ in stats.values())
     task_seconds = sum(s for _, s in stats.values())
     workers = len(stats)
     chunks = rays.numblocks[0]
-    return dict(counts=counts, wall=wall, workers=workers, builds=builds, chunks=chunks,
+    return dict(counts=counts, wall=wall, workers=workers, copies=copies, chunks=chunks,
                 task_seconds=task_seconds, overhead_per_chunk=(wall * workers - task_seconds) / chunks)
 
 
@@ -162,7 +150,7 @@ def main(argv):
         r = run(client, args)
     print(f"{args.rays} rays in {r['chunks']} chunks on {r['workers']} workers: {r['wall']:.3f} s, "
           f"{args.rays / r['wall'] / 1e6:.2f} Mrays/s; misses {r['counts'][0]}, hits per object "
-          f"{r['counts'][1:].tolist()}; scene builds per worker {r['builds']}; time in tasks "
+          f"{r['counts'][1:].tolist()}; scene copies per worker {r['copies']}; time in tasks "
           f"{r['task_seconds']:.3f} s; overhead per chunk {r['overhead_per_chunk'] * 1e3:.2f} ms")
     return 0
 

@@ -1,5 +1,6 @@
 """examples/dask/cast_rays.py on a LocalCluster of 2 worker processes (loopback only) gives the
-single-process cast bit for bit, and each worker builds the scene once (docs/design.md §16)."""
+single-process cast bit for bit, and each worker holds one copy of the scene, shipped by pickling
+(docs/design.md §16)."""
 import importlib.util
 import pathlib
 import re
@@ -31,7 +32,7 @@ def test_local_cluster_equals_one_process(tmp_path, precision, scene):
                            "--seed", str(seed), "--precision", precision, "--local-workers", "2", "--out", str(out)],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    assert "on 2 workers" in done.stdout and "scene builds per worker [1, 1]" in done.stdout, done.stdout
+    assert "on 2 workers" in done.stdout and "scene copies per worker [1, 1]" in done.stdout, done.stdout
     hits = da.from_npy_stack(str(out)).compute()
 
     script = load_script()
