@@ -15,11 +15,11 @@ namespace lanecast::python {
 /// once it holds the GIL again.
 [[nodiscard]] bool signal_raised();
 
-/// Runs job(stop) → Status on a helper thread while the calling thread, its GIL released, looks
-/// at the signals every kPollMilliseconds; when a handler raises, `stop` is set, the helper is
-/// joined (the job must return soon after `stop` reads true) and py::error_already_set is
-/// thrown. Called with the GIL held. When no thread can be started the job runs on the caller,
-/// not interruptible.
+/// Runs job(stop) → Status on the calling thread's helper thread (one per calling thread, kept
+/// for its lifetime) while the calling thread, its GIL released, looks at the signals every
+/// kPollMilliseconds; when a handler raises, `stop` is set, the job is waited for (it must
+/// return soon after `stop` reads true) and py::error_already_set is thrown. Called with the GIL
+/// held. When no helper can be started the job runs on the caller, not interruptible.
 [[nodiscard]] Status run_interruptibly(const std::function<Status(const std::atomic<bool>& stop)>& job);
 
 /// How often run_interruptibly looks at the signals.

@@ -43,11 +43,11 @@ OUT_OF_RANGE = textwrap.dedent("""
 """)
 
 
-def run_python(script, *args, prefix=()):
+def run_python(script, *args, prefix=(), timeout=None):
     """Runs `script` with this very module; numpy's BLAS starts no threads at import."""
     env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.abspath(lanecast.__file__)), OPENBLAS_NUM_THREADS="1")
     return subprocess.run([*prefix, sys.executable, "-c", script, *map(str, args)], capture_output=True, text=True,
-                          env=env)
+                          env=env, timeout=timeout)
 
 
 @pytest.mark.parametrize("threads", [10**5, lanecast.MAX_THREADS + 1, -1])
