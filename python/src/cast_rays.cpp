@@ -99,10 +99,10 @@ void bind_cast_rays(py::class_<PyScene>& scene, py::module_& m) {
     py::class_<CastResult>(m, "CastResult", R"(What Scene.cast_rays returns: read-only attributes
 t (R,) float32 or float64 (inf on a miss), ids (R,) int32 (-1 on a miss), points (R, 3) and
 normals (R, 3) of the query's dtype, or None when not asked for.)")
-        .def_readonly("t", &CastResult::t)
-        .def_readonly("ids", &CastResult::ids)
-        .def_readonly("points", &CastResult::points)
-        .def_readonly("normals", &CastResult::normals)
+        .def_readonly("t", &CastResult::t, "(R,) ray parameters of the nearest hits; inf on a miss")
+        .def_readonly("ids", &CastResult::ids, "(R,) int32 object ids; -1 on a miss")
+        .def_readonly("points", &CastResult::points, "(R, 3) hit points o + t*d (NaN on a miss), or None")
+        .def_readonly("normals", &CastResult::normals, "(R, 3) unit outward normals (NaN on a miss), or None")
         .def("__repr__", [](const CastResult& r) {
             return "<lanecast.CastResult: " + std::to_string(py::len(r.t)) + " rays" +
                    (r.points.is_none() ? "" : ", points") + (r.normals.is_none() ? "" : ", normals") + ">";
