@@ -1,7 +1,7 @@
 // Streams through the BVH in the orders that make them walk as packets (kernel/src/query/
-// packet_kernels.hpp's bvh_stream: eight consecutive rays at a time, together where coherent)
-// and in the order Scene rebuilds for one eye's rays handed over shuffled (kernel/src/scene/
-// stream_order.hpp): the same id and t bits as brute force, each answer in its input slot —
+// stream_kernels.hpp's bvh_stream: eight consecutive rays at a time, together where coherent)
+// and shuffled, so that they walk ray by ray: the same id and t bits as brute force, each
+// answer in its input slot —
 // fans of rays from a few origins in order, one eye's fan shuffled, duplicated rays, stream
 // lengths that are not a multiple of the packet, intervals, occlusion; every precision,
 // formulation and ISA. Seeded; a failure prints the seed and the ray.
@@ -84,7 +84,7 @@ TYPED_TEST(BvhStreamOrder, CoherentAndShuffledStreamsEqualBruteForceInTheirSlots
         }
         for (const std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(9), ordered.size()})
             compare_streams<T>(s, ordered, n, rng, at + " in order");
-        // One eye's fan shuffled: the order Scene rebuilds before walking it as packets.
+        // One eye's fan shuffled: incoherent eights, ray by ray.
         auto shuffled = fan<T>(rng, objects, rng.in_cube(40), 3001);
         std::mt19937_64 g(seed);
         std::shuffle(shuffled.begin(), shuffled.end(), g);

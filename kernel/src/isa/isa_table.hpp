@@ -2,7 +2,7 @@
 // Fills a KernelSet for one ISA: every variant of every entry kernel. `PA` is the arch of the
 // 8-ray packet API for T, `WA` the widest arch (streams and tiles).
 #include "isa/kernel_set.hpp"
-#include "query/packet_kernels.hpp"
+#include "query/stream_kernels.hpp"
 #include "render/tile_kernel.hpp"
 
 #include <utility>
