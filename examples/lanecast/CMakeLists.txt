@@ -17,6 +17,7 @@ add_executable(lanecast
   cast_answers.cpp
   formats.cpp
   progress.cpp
+  render_progress.cpp
   scenes_command.cpp)
 target_link_libraries(lanecast PRIVATE lanecast::scenefile lanecast::kernel CLI11::CLI11 Threads::Threads
   lanecast::warnings)

@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "formats.hpp"
 #include "render_hits.hpp"
+#include "render_progress.hpp"
 #include "render_view.hpp"
 
 #include <lanecast/render.hpp>
@@ -63,7 +64,8 @@ public:
                            ->check(CLI::IsMember({"csv", "npy"}));
         cmd.add_option("--repeat", repeat_, "render N times and report the best time")
             ->check(CLI::Range(1, 1000000))->capture_default_str();
-        cmd.add_flag("--quiet", quiet_, "print nothing on success");
+        cmd.add_flag("--quiet", quiet_, "print nothing on success (no progress either)");
+        cmd.add_flag("--progress", progress_, "report the pixels rendered on stderr even when it is not a terminal");
         cmd.add_flag("--no-binning", no_binning_, "test every sphere for every packet (same answers, slower)");
     }
 
@@ -115,17 +117,21 @@ public:
         Image8 image;
         Frame frame;
         double best = 1e300;
+        RenderProgress watch(progress_wanted(progress_, quiet_), double(view.hres) * double(view.vres) * repeat_);
+        options.progress = watch.counter();
         for (int i = 0; i < repeat_; ++i) {
             const auto start = std::chrono::steady_clock::now();
             // Straight to display bytes, unless per-pixel hits are wanted too.
             const Status st = hits ? render_into(frame, loaded->scene, view, options)
                                    : render_image(image, loaded->scene, view, options, tone);
             if (st != Status::ok) {  // render() says why, before it allocates anything
+                watch.stop(false);
                 const auto why = render(loaded->scene, view, options);
                 return fail(why ? rv.source() + ": " + to_string(st) : source_for(why.error()) + ": " + why.error());
             }
             best = std::min(best, seconds_since(start));
         }
+        watch.stop(true);
         try {
             if (hits) image = display(frame, view.gamma, tone, threads_);
         } catch (const std::bad_alloc&) {
@@ -163,6 +169,7 @@ private:
     std::string hits_format_name_ = "csv";
     int repeat_ = 1;
     bool quiet_ = false;
+    bool progress_ = false;
     bool no_binning_ = false;
 };
 

@@ -1,5 +1,6 @@
 // Progress on stderr (docs/design.md §11): lines with --progress, none without it when stderr is
-// not a terminal (as here), none with --quiet. No timing is asserted: only the lines' form.
+// not a terminal (as here), none with --quiet; for cast (rays) and render (pixels, every render
+// of --repeat counted). No timing is asserted: only the lines' form and the counts.
 #include "cli_run.hpp"
 #include "npy_bytes.hpp"
 
@@ -49,6 +50,28 @@ TEST_F(CliProgress, NoneWithoutTheFlagOffATerminalNorWithQuiet) {
     for (const char* flags : {"", "--quiet", "--progress --quiet"}) {
         SCOPED_TRACE(flags);
         const auto r = run(std::string("cast --scene chapter3-opener --rays rays.npy -o hits.npy ") + flags);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, "");
+    }
+}
+
+TEST_F(CliProgress, RenderCountsEveryPixelOfEveryRender) {
+    // 123 × 45 pixels, three renders: the closing line counts them all, on both hit passes'
+    // entries (the image alone, and with --hits the frame).
+    for (const char* hits : {"", "--hits hits.csv"}) {
+        SCOPED_TRACE(hits);
+        const auto r = run(std::string("render --scene chapter3-opener --hres 123 --vres 45 --repeat 3 -o p.png --progress ") + hits);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto got = lines(r.err);
+        ASSERT_FALSE(got.empty());
+        const std::regex during("lanecast render: [0-9]+ rays \\([0-9]+%\\), [0-9.e+-]+ Mrays/s, [0-9.]+ s left");
+        for (std::size_t i = 0; i + 1 < got.size(); ++i) EXPECT_TRUE(std::regex_match(got[i], during)) << got[i];
+        EXPECT_TRUE(std::regex_match(got.back(), std::regex("lanecast render: 16605 rays in [0-9.]+ s, [0-9.e+-]+ Mrays/s")))
+            << got.back();
+    }
+    for (const char* flags : {"", "--quiet", "--progress --quiet"}) {
+        SCOPED_TRACE(flags);
+        const auto r = run(std::string("render --scene chapter3-opener --hres 50 --vres 40 -o p.png ") + flags);
         ASSERT_EQ(r.status, 0) << r.err;
         EXPECT_EQ(r.err, "");
     }

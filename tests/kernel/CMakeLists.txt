@@ -53,7 +53,8 @@ lanecast_add_test(kernel_render_test
   render_frame_test.cpp
   render_parallel_plane_test.cpp
   render_grazing_plane_test.cpp
-  render_threads_limit_test.cpp)
+  render_threads_limit_test.cpp
+  render_progress_test.cpp)
 target_link_libraries(kernel_render_test PRIVATE lanecast_kernel_test_support lanecast::scenefile)
 
 lanecast_add_test(kernel_pinhole_test

@@ -80,6 +80,11 @@ struct RenderOptions {
     /// another thread (the Python module on Ctrl-C, docs/design.md §16); the outputs of a
     /// stopped render are to be discarded.
     const std::atomic<bool>* stop = nullptr;
+    /// When set, the hit pass adds to it the pixels whose hits it has found, a row of tiles, a
+    /// row or a region at a time: a render that completes adds hres·vres (shading and the image
+    /// are not counted). Read it from another thread to report progress (`lanecast render
+    /// --progress`); the caller sets it to 0 before the render if it wants a count per render.
+    std::atomic<std::uint64_t>* progress = nullptr;
 };
 
 /// Why `camera` cannot render (one line, e.g. "camera: eye equals look_at"), or "" when it can.

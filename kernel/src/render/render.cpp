@@ -188,7 +188,7 @@ Status render_into(Frame& frame, const Scene& scene, const ViewPlane& vp, const 
         const std::size_t n = std::size_t(vp.hres) * std::size_t(vp.vres);
         frame.hres = vp.hres, frame.vres = vp.vres;
         frame.id.resize(n), frame.t.resize(n), frame.rgb.resize(n);
-        hit_pass(m, vp, opt, {frame.t.data(), frame.id.data(), nullptr, nullptr, opt.stop});
+        hit_pass(m, vp, opt, {frame.t.data(), frame.id.data(), nullptr, nullptr, opt.stop, opt.progress});
         detail::shade(m, vp, opt.camera, opt.tracer, thread_count(opt), frame);
     } catch (const std::bad_alloc&) {  // no allocation happens inside a parallel region
         return Status::out_of_memory;
@@ -218,7 +218,7 @@ Status render_image(Image8& image, const Scene& scene, const ViewPlane& vp, cons
         const std::vector<std::uint8_t>& palette8 = usual ? m.palette8 : other;
         image.width = vp.hres, image.height = vp.vres;
         image.rgb.resize(std::size_t(vp.hres) * std::size_t(vp.vres) * 3);
-        hit_pass(m, vp, opt, {nullptr, nullptr, palette8.data(), image.rgb.data(), opt.stop});
+        hit_pass(m, vp, opt, {nullptr, nullptr, palette8.data(), image.rgb.data(), opt.stop, opt.progress});
     } catch (const std::bad_alloc&) {
         return Status::out_of_memory;
     }

@@ -2,6 +2,7 @@
 // The render loop both cameras' tile kernels run in (docs/design.md §10, §13): tile rows over
 // the render's threads; binned, the thread that takes a row fills its tiles' lists into a buffer
 // of its own (tile_lists.hpp) and points each tile at its run.
+#include "render/hit_targets.hpp"
 #include "render/tile_lists.hpp"
 #include "render/tile_shape.hpp"
 
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace lanecast::detail {
@@ -21,10 +23,12 @@ namespace lanecast::detail {
 /// first and each tile's `spheres` are its run there; unbinned, every tile keeps
 /// tile.spheres. Work items are whole rows of tiles: a thread's pixels are then whole image
 /// rows, and no cache line of the outputs is written by two threads (8-pixel-wide tiles would
-/// share them). Once `stop` (may be null) reads true, rows not yet started are skipped.
+/// share them). Once `stop` (may be null) reads true, rows not yet started are skipped; each row
+/// finished adds its pixels to `done` (may be null).
 template <class Tile, class Lists, class Fill>
 void render_tile_rows(const Tile& tile, const TileGrid& g, int tile_rows, int threads, std::vector<Lists>* rows,
-                      Fill&& fill, void (*kernel)(const Tile&), const std::atomic<bool>* stop) {
+                      Fill&& fill, void (*kernel)(const Tile&), const std::atomic<bool>* stop,
+                      std::atomic<std::uint64_t>* done) {
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         Tile tl = tile;
@@ -39,6 +43,7 @@ void render_tile_rows(const Tile& tile, const TileGrid& g, int tile_rows, int th
                 if (lists != nullptr) tl.spheres = lists->run(std::size_t(tx));
                 kernel(tl);
             }
+            count_done(done, std::uint64_t(tl.hres) * std::uint64_t(std::min(tile_rows, tl.vres - ty * tile_rows)));
         }
     }
 }

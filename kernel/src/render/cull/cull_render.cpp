@@ -118,15 +118,22 @@ void render_hits_culled(const Scene::Impl& m, const ViewPlane& vp, const RenderO
     else fn = k.f64[pinhole ? 1 : 0][planes];
     const std::size_t bytes = ((sizeof(T) == sizeof(float) ? k.bytes_f32 : k.bytes_f64) + 63) / 64 * 64;
     w.regions.resize(bytes * std::size_t(std::max(threads, 1)));
-    const int regions = ((v.ny + kCullRegionTiles - 1) / kCullRegionTiles) * ((v.nx + kCullRegionTiles - 1) / kCullRegionTiles);
+    const int across = (v.nx + kCullRegionTiles - 1) / kCullRegionTiles;
+    const int regions = ((v.ny + kCullRegionTiles - 1) / kCullRegionTiles) * across;
+    static_assert(kCullTileRows == kCullTileCols, "regions are square");
+    constexpr int kRegionPixels = kCullRegionTiles * kCullTileCols;
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         const std::size_t me = std::size_t(omp_get_thread_num());
         CullCounters n;  // the thread's own: counted per node, so never in a line another thread writes
         void* const scratch = w.regions.data() + me * bytes;
 #pragma omp for schedule(dynamic, 1)
-        for (int g = 0; g < regions; ++g)
-            if (out.stop == nullptr || !out.stop->load(std::memory_order_relaxed)) fn(v, g, scratch, n);
+        for (int g = 0; g < regions; ++g) {
+            if (out.stop != nullptr && out.stop->load(std::memory_order_relaxed)) continue;
+            fn(v, g, scratch, n);
+            const int x0 = (g % across) * kRegionPixels, y0 = (g / across) * kRegionPixels;
+            count_done(out.done, std::uint64_t(std::min(kRegionPixels, vp.hres - x0)) * std::uint64_t(std::min(kRegionPixels, vp.vres - y0)));
+        }
         w.counters[me] = n;
     }
     if (opt.stats == nullptr) return;

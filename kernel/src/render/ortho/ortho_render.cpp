@@ -67,7 +67,7 @@ void render_tiles(const Scene::Impl& m, const ViewPlane& vp, bool binning, int t
                             out.t, out.id, out.palette8, out.rgb8};
     render_tile_rows(tile, g, kTileRows, threads, binning ? &v.rows : nullptr,
                      [&](int ty, TileLists<T, OrthoColumns>& row) { fill_row(g, v.lists, ty, row); },
-                     k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0], out.stop);
+                     k.ortho_tile[a.view.planes.n > 0 ? 1 : 0][binning ? 1 : 0], out.stop, out.done);
 }
 
 template <class T>
@@ -97,6 +97,7 @@ void render_rows_coherent(const Scene::Impl& m, const ViewPlane& vp, int threads
                 }
             }
         }
+        count_done(out.done, std::uint64_t(vp.hres));
     }
 }
 

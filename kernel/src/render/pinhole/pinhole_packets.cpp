@@ -44,6 +44,7 @@ void render_hits_pinhole_packets(const Scene::Impl& m, const ViewPlane& vp, cons
             k.packet[m.variant](m.soa<T>().view, p, nullptr, h, lanes_first(n));
             for (int l = 0; l < n; ++l) write_pixel(out, vp, r, c0 + l, double(h.t[l]), h.id[l]);
         }
+        count_done(out.done, std::uint64_t(vp.hres));
     }
 }
 

@@ -42,7 +42,7 @@ void render_hits_pinhole(const Scene::Impl& m, const ViewPlane& vp, const Render
                               out.t, out.id, out.palette8, out.rgb8};
     render_tile_rows(tile, g, kPinTileRows, threads, opt.binning ? &w.rows : nullptr,
                      [&](int ty, TileLists<T, PinholeColumns>& row) { fill_tiles(w.lists, g.nx, ty, row); },
-                     tile_fn<T>(m, opt.binning), out.stop);
+                     tile_fn<T>(m, opt.binning), out.stop, out.done);
 }
 
 template void render_hits_pinhole<float>(const Scene::Impl&, const ViewPlane&, const RenderOptions&, int, const HitTargets&);
