@@ -95,9 +95,12 @@ call then returns nothing: its inputs are only read and the partly written resul
         .def("describe", [](const PyScene& self) { return self.scene.describe(); },
              "The kernel variant chosen at build time, e.g. 'isa=avx512 quadratic=stable objects=35 ...'.")
         .def("__len__", [](const PyScene& self) { return self.scene.size(); }, "The number of objects.")
-        .def_property_readonly("sphere_count", [](const PyScene& self) { return self.scene.sphere_count(); })
-        .def_property_readonly("plane_count", [](const PyScene& self) { return self.scene.plane_count(); })
-        .def_property_readonly("epsilon", [](const PyScene& self) { return self.scene.epsilon(); })
+        .def_property_readonly("sphere_count", [](const PyScene& self) { return self.scene.sphere_count(); },
+                               "The number of spheres (ids 0..sphere_count-1).")
+        .def_property_readonly("plane_count", [](const PyScene& self) { return self.scene.plane_count(); },
+                               "The number of planes (ids after the spheres').")
+        .def_property_readonly("epsilon", [](const PyScene& self) { return self.scene.epsilon(); },
+                               "The default tmin of every query (Scene's epsilon=).")
         .def_property_readonly("name", [](const PyScene& self) { return self.name; },
                                "The scene file's name, or 'arrays'.")
         .def("__repr__", [](const PyScene& self) {

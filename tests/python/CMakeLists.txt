@@ -10,11 +10,17 @@ set(lanecast_pytest ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --root
 
 add_test(NAME python.module
   COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR} --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_dask_example.py
-          --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py)
+          --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_pip_install.py)
 add_test(NAME python.dask_example COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_dask_example.py)
 # bench/plots.py on the committed bench/results. Without matplotlib its tests skip; -rs prints
 # the reason, which CTest then reports as a skip rather than a pass.
 add_test(NAME python.plots COMMAND ${lanecast_pytest} -rs ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py)
-set_tests_properties(python.module python.dask_example python.plots PROPERTIES ENVIRONMENT "${lanecast_pytest_env}")
+# `pip install` of this clone into a fresh venv (test_pip_install.py): it compiles the module in
+# a new CMake directory, ~15 s when ccache (CCACHE_BASEDIR at the clone, as .ci/test sets it)
+# has the objects, minutes on an empty cache.
+add_test(NAME python.pip_install COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_pip_install.py)
+set_tests_properties(python.module python.dask_example python.plots python.pip_install
+                     PROPERTIES ENVIRONMENT "${lanecast_pytest_env}")
 set_tests_properties(python.plots PROPERTIES SKIP_REGULAR_EXPRESSION "could not import 'matplotlib'")
 set_tests_properties(python.dask_example PROPERTIES TIMEOUT 600)
+set_tests_properties(python.pip_install PROPERTIES TIMEOUT 1800)
