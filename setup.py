@@ -19,6 +19,11 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = pathlib.Path(__file__).resolve().parent
+# setuptools' own build directory, new for each run and removed at its exit: a file dropped from
+# the package cannot linger from an earlier build into the wheel, and concurrent installs do not
+# share one.
+(ROOT / "build").mkdir(exist_ok=True)
+SETUPTOOLS_BUILD = tempfile.TemporaryDirectory(prefix="setuptools-", dir=ROOT / "build")
 
 
 def project_version():
@@ -36,7 +41,6 @@ class CMakeBuild(build_ext):
 
     def build_extension(self, ext):
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
-        (ROOT / "build").mkdir(exist_ok=True)
         with tempfile.TemporaryDirectory(prefix="pip-", dir=ROOT / "build") as work:
             generator = ["-G", "Ninja"] if shutil.which("ninja") else []
             options = ["-DCMAKE_BUILD_TYPE=Release", f"-DPython_EXECUTABLE={sys.executable}",
@@ -57,6 +61,6 @@ setup(
     package_data={"lanecast": ["__init__.pyi", "py.typed"]},
     ext_modules=[Extension("lanecast.__init__", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
-    options={"build": {"build_base": "build/setuptools"}, "egg_info": {"egg_base": "build"}},
+    options={"build": {"build_base": SETUPTOOLS_BUILD.name}, "egg_info": {"egg_base": SETUPTOOLS_BUILD.name}},
     zip_safe=False,
 )
