@@ -38,7 +38,12 @@ execute_process(
   OUTPUT_VARIABLE lanecast_python_layout OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
 set(LANECAST_PYTHON_INSTALL_DIR "${lanecast_python_layout}" CACHE STRING
   "Install directory of the Python module, relative to CMAKE_INSTALL_PREFIX")
-install(TARGETS lanecast_python LIBRARY DESTINATION ${LANECAST_PYTHON_INSTALL_DIR})
+# Installed as `pip install .` installs it (setup.py, docs/design.md §16): the package directory
+# lanecast/ with the module as __init__<suffix>, its stubs and the PEP 561 marker.
+get_target_property(lanecast_python_suffix lanecast_python SUFFIX)
+install(FILES $<TARGET_FILE:lanecast_python> DESTINATION ${LANECAST_PYTHON_INSTALL_DIR}/lanecast
+        RENAME __init__${lanecast_python_suffix})
+install(FILES lanecast/__init__.pyi lanecast/py.typed DESTINATION ${LANECAST_PYTHON_INSTALL_DIR}/lanecast)
 
 # The C++ side of python/bench/compare.py (Python against the C++ stream API, README "Python").
 add_executable(lanecast_stream_timing bench/stream_timing.cpp)

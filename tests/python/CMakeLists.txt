@@ -17,7 +17,7 @@ add_test(NAME python.dask_example COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOU
 add_test(NAME python.plots COMMAND ${lanecast_pytest} -rs ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py)
 # `pip install` of this clone into a fresh venv (test_pip_install.py): it compiles the module in
 # a new CMake directory, ~15 s when ccache (CCACHE_BASEDIR at the clone, as .ci/test sets it)
-# has the objects, minutes on an empty cache.
+# has the objects, ~150 s on two cores without it.
 add_test(NAME python.pip_install COMMAND ${lanecast_pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_pip_install.py)
 set_tests_properties(python.module python.dask_example python.plots python.pip_install
                      PROPERTIES ENVIRONMENT "${lanecast_pytest_env}")
