@@ -19,6 +19,7 @@ namespace {
 
 using lanecast::testing::fatal_signals;
 using lanecast::testing::signal_name;
+using lanecast::testing::untestable_signal;
 using lanecast::testing::CliTest;
 using lanecast::testing::read_file;
 using Names = std::vector<std::string>;
@@ -76,6 +77,7 @@ TEST_F(CliTest, ReadOnlyDirectoryIsRefusedBeforeRendering) {
 class CliSignal : public CliTest, public ::testing::WithParamInterface<int> {};
 
 TEST_P(CliSignal, MidRenderLeavesThePreviousOutput) {
+    if (const std::string why = untestable_signal(GetParam()); !why.empty()) GTEST_SKIP() << why;
     dir.write("out.png", "old picture");
     dir.write("hits.csv", "old hits");
     // The outputs' temporary files exist from the start; the signal lands during the render

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -17,9 +19,14 @@ using lanecast::testing::CliTest;
 using lanecast::testing::read_file;
 using Names = std::vector<std::string>;
 
-/// How the tool is run under RLIMIT_NPROC = 1: as "nobody" when we are root.
+/// How the tool is run under RLIMIT_NPROC = 1: as "nobody" when we are root. Under a sanitizer
+/// without leak checking: LeakSanitizer starts a thread at exit, which the limit refuses.
 std::string nproc_prefix() {
-    return std::string(::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + "prlimit --nproc=1";
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string env = lctest::kSanitized
+        ? "env ASAN_OPTIONS=" + std::string(asan != nullptr && *asan != 0 ? std::string(asan) + ":" : "") + "detect_leaks=0 "
+        : "";
+    return std::string(::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "") + env + "prlimit --nproc=1";
 }
 
 /// Why RLIMIT_NPROC cannot refuse a thread to the tool here, or "" when it can.

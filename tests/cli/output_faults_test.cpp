@@ -25,6 +25,7 @@ namespace {
 
 using lanecast::testing::fatal_signals;
 using lanecast::testing::signal_name;
+using lanecast::testing::untestable_signal;
 using lanecast::scenefile::AtomicFile;
 using lanecast::scenefile::write_file_atomic;
 using lanecast::testing::read_file;
@@ -61,6 +62,7 @@ class SignalMidWrite : public ::testing::TestWithParam<int> {};
 
 TEST_P(SignalMidWrite, RemovesTheTemporaryAndEndsByThatSignal) {
     const int sig = GetParam();
+    if (const std::string why = untestable_signal(sig); !why.empty()) GTEST_SKIP() << why;
     TempDir dir;
     const std::string path = dir.write("out.png", "old");
     const int status = in_child([&] {
