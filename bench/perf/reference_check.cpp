@@ -105,6 +105,11 @@ std::string check_hit(const World& w, const Ray& ray, const RefHit& ref, std::in
         if (id < 0) return {};
         const auto [error, bound] = t_error(w, ray, id, t, ref.t, tol);
         if (error <= bound) return {};
+        // Inside the object's ambiguity band t itself is ill-conditioned, and the suites exclude
+        // such rays from their t bounds too (docs/design.md §7): a ray tangent to a sphere from
+        // its surface, o = (85, -0, 0.04), d = (0, 0, -1) on r = 85, has t = c/q with
+        // c = |f|² − r² cancelling (float: 0.0366 for 0.04; found by fuzz_rays_csv).
+        if (near_boundary(w, ray, id, textbook)) return {};
         return "t out of bounds (" + std::to_string(error) + " > " + std::to_string(bound) + "): " + describe(ref, id, t);
     }
     if (id < -1 || id >= static_cast<std::int32_t>(w.objects.size())) return "invalid id: " + describe(ref, id, t);

@@ -36,7 +36,9 @@ struct RefHit {
 /// else a one-line description ("t out of bounds (3.1 ulp > 2): engine id 3 t 12.5, ...").
 /// Double engines: t within kGeneral* ulp, or for d = (0, 0, −1) within kOrtho* (stable: ulp of
 /// |o − c| + r). Float engines: spheres |Δt|·|d| ≤ kMaxNormalized*·u·(|o| + |c| + r), planes
-/// relative error ≤ kFloatVsDoubleRelative.max.
+/// relative error ≤ kFloatVsDoubleRelative.max. Inside an ambiguity band (near-tangent, origin
+/// on a surface, grazing plane: the suites' bands) any t of the same object and, between two
+/// objects there, either id is acceptable.
 [[nodiscard]] std::string check_hit(const scalar_ref::World<double>& w, const scalar_ref::Ray<double>& ray,
                                     const RefHit& ref, std::int32_t id, double t, const Tolerance& tol);
 
