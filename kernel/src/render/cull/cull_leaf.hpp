@@ -47,8 +47,9 @@ void leaf_spheres(const CullView<T>& v, std::uint32_t first, int count, LeafSphe
         B f0, f1, f2, len, low;
         if constexpr (Pinhole) {
             f0 = B(v.basis.ex) - cx, f1 = B(v.basis.ey) - cy, f2 = B(v.basis.ez) - cz;
-            ((f0 * f0 + f1 * f1 + f2 * f2) - r2).store_aligned(ls.c + s0);
-            len = xsimd::sqrt((f0 * f0 + f1 * f1) + f2 * f2);
+            const B ff = (f0 * f0 + f1 * f1) + f2 * f2;  // |f|², as the pinhole kernel's c = |f|² − r² sums it
+            (ff - r2).store_aligned(ls.c + s0);
+            len = xsimd::sqrt(ff);
             low = ((len - r) - B(T(24)) * u * (len + r)) * (B(T(1)) - B(T(24)) * u);
             low = xsimd::select(!(low >= B(T(0))), -S::inf(), low);  // around the eye, or |f|² overflowed: no bound
         } else {
