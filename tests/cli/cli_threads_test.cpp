@@ -32,6 +32,10 @@ std::string nproc_prefix() {
 /// Why RLIMIT_NPROC cannot refuse a thread to the tool here, or "" when it can.
 std::string nproc_not_enforced() {
     if (::geteuid() == 0 && ::access("/usr/bin/setpriv", X_OK) != 0) return "setpriv(1) is missing: cannot run as nobody";
+    // A clone in a directory only root may enter (mktemp -d makes it 0700) hides the tool from nobody.
+    if (::geteuid() == 0 &&
+        std::system(("setpriv --reuid=65534 --regid=65534 --clear-groups test -x '" + std::string(LANECAST_EXE) + "'").c_str()) != 0)
+        return "nobody cannot reach " + std::string(LANECAST_EXE) + " (a parent directory is closed to others)";
     return lctest::under_nproc_limit([] { return std::string(); });
 }
 

@@ -61,6 +61,11 @@ def test_a_thread_count_out_of_range_raises_and_the_interpreter_goes_on(threads)
 # Run as "nobody" under RLIMIT_NPROC = 1 (root is exempt from the limit): the first line says
 # whether the limit binds here; then a render on 2 threads must raise, one on all cores fall back.
 UNDER_NPROC = textwrap.dedent("""
+    try:
+        import lanecast
+    except ImportError:  # a build tree that nobody may not enter (a clone in a 0700 mktemp -d)
+        print("unreachable")
+        raise SystemExit(0)
     import threading
     try:
         threading.Thread(target=lambda: None).start()
@@ -68,7 +73,6 @@ UNDER_NPROC = textwrap.dedent("""
         raise SystemExit(0)
     except RuntimeError:
         print("enforced")
-    import lanecast
     scene = lanecast.load_scene("fig3-18-red-sphere")
     try:
         lanecast.render(scene, threads=2)
@@ -85,6 +89,8 @@ def test_a_render_whose_threads_cannot_start_raises_and_the_interpreter_goes_on(
         prefix = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] + prefix
     done = run_python(UNDER_NPROC, prefix=prefix)
     lines = done.stdout.splitlines()
+    if lines[:1] == ["unreachable"]:
+        pytest.skip("nobody cannot import the module from this build tree (a parent directory is closed to others)")
     if lines[:1] == ["not enforced"]:
         pytest.skip("RLIMIT_NPROC does not refuse threads for this user here")
     assert done.returncode == 0, done.stderr
