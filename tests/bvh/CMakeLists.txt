@@ -15,3 +15,8 @@ target_include_directories(bvh_morton_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/
 # The outward rounding helper (kernel/src/common/rounding.hpp), an internal header tested directly.
 lanecast_add_test(rounding_test rounding_test.cpp)
 target_include_directories(rounding_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+
+# The packet traversal's bit-matrix steps and the float rays' box pad (kernel/src/common/bit_matrix.hpp,
+# kernel/src/bvh/float_pad.hpp), internal helpers tested directly.
+lanecast_add_test(packet_bits_test packet_bits_test.cpp)
+target_include_directories(packet_bits_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)

@@ -37,6 +37,9 @@ struct Bvh {
     int depth = 0;                 ///< node levels, root = 1
     double extent = 0;             ///< max over spheres of |cx| + |cy| + |cz| + r (>= |c| + r)
     double min_radius = 0;         ///< smallest radius (the textbook pad divides by it)
+    /// The same two in float for float rays' pads (bvh_traverse.hpp, float_box_pad), rounded up:
+    /// `extent`, and 64 u_float (1 + 2^−18) / min_radius.
+    float extent_f = 0, textbook_f = 0;
 };
 
 /// One sphere as the builder moves it: its box (already rounded outward), the box's centre,

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -21,16 +23,31 @@ inline constexpr int kRays = K.paired ? Simd<T, Arch>::W / 2 : Simd<T, Arch>::W;
 template <Walk K>
 inline constexpr int kLane = K.paired ? 2 : 1;
 
+/// Entries of PacketRays's rows: one 16-lane vector, whatever the packet's N rays.
+inline constexpr int kRowLanes = 16;
+
 /// The traversal's state per ray; only the `live` rays' entries are set.
 template <int N>
 struct PacketRays {
     BoxRay br[N];
-    float tmin_box[N], best_box[N];  ///< tmin rounded down, the nearest t (at first tmax) up
+    /// br's padded origins and reciprocals by ray (entry l: ray l), which the grouped node test
+    /// reads as vectors (bvh_packet_node.hpp).
+    alignas(64) float o_lo[3][kRowLanes], o_hi[3][kRowLanes], inv[3][kRowLanes];
+    alignas(64) float tmin_box[kRowLanes];  ///< tmin rounded down into box units
+    alignas(64) float best_box[kRowLanes];  ///< the nearest t (at first tmax) rounded up into box units
     unsigned live = 0;               ///< the rays still walking: valid, and not yet occluded
     bool hull = false;               ///< the live rays share one hull (hull_fits)
     PacketBox box;                   ///< that hull, when `hull`
     float hull_tmin = INFINITY;      ///< the least tmin_box of the live rays
     float hull_best = -INFINITY;     ///< the greatest best_box of the live rays
+};
+
+/// Swizzles of a paired vector: each lane with its pair's other lane; lane l from lane 2l.
+struct PairSwap {
+    static constexpr unsigned get(unsigned i, unsigned) noexcept { return i ^ 1u; }
+};
+struct EvenLanes {
+    static constexpr unsigned get(unsigned i, unsigned n) noexcept { return (2 * i) % n; }
 };
 
 /// The box rays of the valid lanes of `r` with their bounds, and their hull if they share one.
@@ -44,14 +61,54 @@ inline PacketRays<kRays<T, Arch, K>> packet_rays(const Bvh& bvh, const RayLanes<
     r.eps.store_aligned(lo), r.tmax.store_aligned(hi);
     const unsigned valid = Simd<T, Arch>::bits(r.valid);
     PacketRays<kRays<T, Arch, K>> p;
-    for (int l = 0; l < kRays<T, Arch, K>; ++l) {
-        const int k = kLane<K> * l;
-        if (((valid >> k) & 1u) == 0) continue;
-        const T o[3] = {ox[k], oy[k], oz[k]}, d[3] = {dx[k], dy[k], dz[k]};
-        p.br[l] = query_box_ray<T, F>(bvh, o, d);
-        p.tmin_box[l] = float_below(double(lo[k]) * p.br[l].to_box);
-        p.best_box[l] = float_above(double(hi[k]) * p.br[l].to_box);
-        p.live |= 1u << l;
+    if constexpr (std::is_same_v<T, float>) {
+        // Every lane's box ray at once, float_query_box_ray's arithmetic, stored by ray; a
+        // float ray's box units are its own, so its bounds are its interval.
+        using B = Batch<float, Arch>;
+        const auto by_ray = [](B v) {
+            if constexpr (K.paired)
+                return xsimd::swizzle(v, xsimd::make_batch_constant<xsimd::batch<std::uint32_t, Arch>, EvenLanes>());
+            else
+                return v;
+        };
+        const B a[3] = {xsimd::abs(r.o.x), xsimd::abs(r.o.y), xsimd::abs(r.o.z)};
+        const B pad = float_box_pad<F>(bvh, a[0], a[1], a[2]);
+        const B o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+        for (int k = 0; k < 3; ++k) {
+            const B grown = float_grown(a[k], pad);
+            by_ray(o[k] + grown).store_aligned(p.o_lo[k]), by_ray(o[k] - grown).store_aligned(p.o_hi[k]);
+            by_ray(B(1.0f) / d[k]).store_aligned(p.inv[k]);
+        }
+        by_ray(r.eps).store_aligned(p.tmin_box), by_ray(r.tmax).store_aligned(p.best_box);
+        const unsigned all = Simd<float, Arch>::bits(!(pad <= B(1e38f)));
+        const T* dirs[3] = {dx, dy, dz};
+        for (int l = 0; l < kRays<T, Arch, K>; ++l) {
+            const int k = kLane<K> * l;
+            if (((valid >> k) & 1u) == 0) continue;
+            BoxRay& b = p.br[l];
+            for (int ax = 0; ax < 3; ++ax) {
+                b.o_lo[ax] = p.o_lo[ax][l], b.o_hi[ax] = p.o_hi[ax][l], b.inv[ax] = p.inv[ax][l];
+                b.near[ax] = std::signbit(dirs[ax][k]) ? ax + 3 : ax;
+            }
+            b.to_box = 1, b.all = ((all >> k) & 1u) != 0;
+            p.live |= 1u << l;
+        }
+    } else {
+        // Rows are read as whole vectors: the entries of rays that are not live must hold values.
+        for (int a = 0; a < 3; ++a) std::fill_n(p.o_lo[a], kRowLanes, 0.0f), std::fill_n(p.o_hi[a], kRowLanes, 0.0f);
+        for (int a = 0; a < 3; ++a) std::fill_n(p.inv[a], kRowLanes, 0.0f);
+        std::fill_n(p.tmin_box, kRowLanes, 0.0f), std::fill_n(p.best_box, kRowLanes, 0.0f);
+        for (int l = 0; l < kRays<T, Arch, K>; ++l) {
+            const int k = kLane<K> * l;
+            if (((valid >> k) & 1u) == 0) continue;
+            const T o[3] = {ox[k], oy[k], oz[k]}, d[3] = {dx[k], dy[k], dz[k]};
+            BoxRay& b = p.br[l];
+            b = query_box_ray<T, F>(bvh, o, d);
+            for (int ax = 0; ax < 3; ++ax) p.o_lo[ax][l] = b.o_lo[ax], p.o_hi[ax][l] = b.o_hi[ax], p.inv[ax][l] = b.inv[ax];
+            p.tmin_box[l] = float_below(double(lo[k]) * b.to_box);
+            p.best_box[l] = float_above(double(hi[k]) * b.to_box);
+            p.live |= 1u << l;
+        }
     }
     p.hull = p.live != 0 && hull_fits(p.br, p.live);
     p.box = p.hull ? PacketBox::of(p.br, p.live) : PacketBox{};
@@ -71,6 +128,20 @@ inline void narrow(PacketRays<kRays<T, Arch, K>>& p, const Gather<T, Arch, K.any
         const unsigned hit = Simd<T, Arch>::bits(g.hit);
         for (int l = 0; l < kRays<T, Arch, K>; ++l)
             if (((hit >> (kLane<K> * l)) & (K.paired ? 3u : 1u)) != 0) p.live &= ~(1u << l);
+    } else if constexpr (std::is_same_v<T, float>) {
+        // A float ray's box units are its own (BoxRay::to_box = 1) and float_above of a float is
+        // itself: the nearest t of each ray is its lane's (paired: the nearer of its two).
+        using B = Batch<T, Arch>;
+        B t = g.t;
+        if constexpr (K.paired) {
+            using U = xsimd::batch<std::uint32_t, Arch>;
+            t = xsimd::min(t, xsimd::swizzle(t, xsimd::make_batch_constant<U, PairSwap>()));
+            t = xsimd::swizzle(t, xsimd::make_batch_constant<U, EvenLanes>());
+        }
+        alignas(64) float ts[Simd<T, Arch>::W];
+        t.store_aligned(ts);
+        p.hull_best = -INFINITY;
+        for (const int l : set_bits(p.live)) p.best_box[l] = ts[l], p.hull_best = std::max(p.hull_best, ts[l]);
     } else {
         alignas(64) T ts[Simd<T, Arch>::W];
         g.t.store_aligned(ts);

@@ -1,5 +1,6 @@
 // Scene side of the BVH build: one outward-rounded float box per sphere, then the tree.
 #include "bvh/bvh_scene.hpp"
+#include "bvh/float_pad.hpp"
 #include "common/rounding.hpp"
 
 #include <algorithm>
@@ -45,6 +46,7 @@ std::vector<std::uint32_t> build_scene_bvh(const std::vector<SphereDesc>& sphere
         out.extent = most(out.extent, reach);
         out.min_radius = least(out.min_radius, least(s.radius, rf));
     }
+    set_float_pad_terms(out);
     // c ± r rounds to double before `below`/`above`; the per-ray pad's 8·u_float·M term
     // (bvh_traverse.hpp) is far larger than that.
     build_bvh(prims, std::min(leaf_max, 16), out);

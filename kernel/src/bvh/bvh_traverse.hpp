@@ -18,6 +18,7 @@
 // its exit at or before tmin.
 #include "bvh/bvh.hpp"
 #include "bvh/bvh_stack.hpp"
+#include "bvh/float_pad.hpp"
 #include "common/set_bits.hpp"
 #include "common/rounding.hpp"
 #include "query/traverse.hpp"
@@ -70,15 +71,37 @@ BoxRay box_ray(const T o[3], const T d[3], double pad) noexcept {
     return b;
 }
 
+/// One float ray in box space, without double arithmetic (query_box_ray for T = float).
+inline BoxRay float_query_box_ray(const Bvh& bvh, unsigned textbook, const float o[3], const float d[3]) noexcept {
+    BoxRay b{};
+    b.to_box = 1;
+    const float ax = std::fabs(o[0]), ay = std::fabs(o[1]), az = std::fabs(o[2]);
+    const float pad = textbook != 0 ? float_box_pad<kTextbook>(bvh, ax, ay, az) : float_box_pad<0u>(bvh, ax, ay, az);
+    b.all = !(pad <= 1e38f);
+    for (int a = 0; a < 3; ++a) {
+        const float grown = float_grown(std::fabs(o[a]), pad);
+        b.inv[a] = 1.0f / d[a];
+        b.o_lo[a] = o[a] + grown;
+        b.o_hi[a] = o[a] - grown;
+        b.near[a] = std::signbit(d[a]) ? a + 3 : a;
+    }
+    return b;
+}
+
 /// The box-space ray of one query ray: origin `o` (caller's units), direction `d` (the lane's,
-/// after rescale_lanes), each box widened by the pad of the bound above.
+/// after rescale_lanes), each box widened by the pad of the bound above. Float rays stay in
+/// float (float_query_box_ray).
 template <class T, unsigned F>
 inline BoxRay query_box_ray(const Bvh& bvh, const T o[3], const T d[3]) noexcept {
-    const double uf = 0x1p-24, ut = std::numeric_limits<T>::epsilon() / 2;
-    const double reach = std::fabs(double(o[0])) + std::fabs(double(o[1])) + std::fabs(double(o[2])) + bvh.extent;
-    double pad = (8 * uf + 64 * ut) * reach;
-    if constexpr ((F & kTextbook) != 0) pad += 64 * ut * reach * (reach / bvh.min_radius);
-    return box_ray(o, d, pad);
+    if constexpr (std::is_same_v<T, float>) {
+        return float_query_box_ray(bvh, F & kTextbook, o, d);
+    } else {
+        const double uf = 0x1p-24, ut = std::numeric_limits<T>::epsilon() / 2;
+        const double reach = std::fabs(double(o[0])) + std::fabs(double(o[1])) + std::fabs(double(o[2])) + bvh.extent;
+        double pad = (8 * uf + 64 * ut) * reach;
+        if constexpr ((F & kTextbook) != 0) pad += 64 * ut * reach * (reach / bvh.min_radius);
+        return box_ray(o, d, pad);
+    }
 }
 
 /// Lane l of `m` as bit l (movemask where the ISA has it).

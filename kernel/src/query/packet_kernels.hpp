@@ -130,7 +130,7 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
                    LaneMask mask) noexcept {
     constexpr int step = kStep<T, Arch>;
     const bool ortho = is_ortho<T, F>(p);
-    if (s.bvh != nullptr && !coherent<T>(p, mask, s.bvh->extent)) {
+    if (s.bvh != nullptr && !coherent<T, Arch>(p, mask, s.bvh->extent)) {
         for (int l = 0; l < kPacketSize; ++l) {
             h.t[l] = std::numeric_limits<T>::infinity(), h.id[l] = -1;
             if (((mask >> l) & 1u) == 0) continue;
@@ -167,7 +167,7 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
     using S = Simd<T, Arch>;
     constexpr int step = kStep<T, Arch>;
     unsigned out = 0;
-    if (s.bvh != nullptr && !coherent<T>(p, mask, s.bvh->extent)) {
+    if (s.bvh != nullptr && !coherent<T, Arch>(p, mask, s.bvh->extent)) {
         for (int l = 0; l < kPacketSize; ++l) {
             if (((mask >> l) & 1u) == 0) continue;
             T o[3], d[3], lo, hi, t;

@@ -121,9 +121,11 @@ inline bool planes_nearest(const PlaneView<T>& pl, const RayLanes<T, Arch>& r, G
 }
 
 /// One sphere (or a pair, or W leaf spheres) against the rays of `r`: the solve the variant
-/// names (`K.ortho`: the divide-free solve of ortho_solve.hpp).
+/// names (`K.ortho`: the divide-free solve of ortho_solve.hpp). Always inlined: it is the body
+/// of every sphere loop, and called it takes the rays and centre through memory (GCC left it a
+/// call in the packet traversal, 18 % of a 10^4-sphere packet pass in the call's own code).
 template <unsigned F, Walk K, class T, class Arch>
-inline Batch<T, Arch> sphere_solve(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& centre, Batch<T, Arch> r2,
+[[gnu::always_inline]] inline Batch<T, Arch> sphere_solve(const RayLanes<T, Arch>& r, const Batch3<T, Arch>& centre, Batch<T, Arch> r2,
                                    Mask<T, Arch>& ok) noexcept {
     ok = r.valid;
     const Batch3<T, Arch> f = r.o - centre;
