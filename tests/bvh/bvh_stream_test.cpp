@@ -1,9 +1,9 @@
-// Streams through the BVH in the orders that make them walk as packets (kernel/src/query/
-// stream_kernels.hpp's bvh_stream: eight consecutive rays at a time, together where coherent)
-// and shuffled, so that they walk ray by ray: the same id and t bits as brute force, each
-// answer in its input slot —
-// fans of rays from a few origins in order, one eye's fan shuffled, duplicated rays, stream
-// lengths that are not a multiple of the packet, intervals, occlusion; every precision,
+// Streams through the BVH (kernel/src/query/stream_kernels.hpp's bvh_stream: sorted into
+// coherent packets where that pays, else eight consecutive rays at a time, together where
+// coherent): the same id and t bits as brute force, each answer in its input slot —
+// fans of rays from a few origins in order, one eye's fan shuffled (sorted back into packets),
+// scattered rays (not sorted), duplicated rays, stream lengths that are not a multiple of the
+// packet, a stream longer than one sorted segment, intervals, occlusion; every precision,
 // formulation and ISA. Seeded; a failure prints the seed and the ray.
 #include "bvh_scenes.hpp"
 
@@ -91,6 +91,34 @@ TYPED_TEST(BvhStreamOrder, CoherentAndShuffledStreamsEqualBruteForceInTheirSlots
         for (const std::size_t n : {std::size_t(13), std::size_t(1024), shuffled.size()})
             compare_streams<T>(s, shuffled, n, rng, at + " shuffled");
     });
+}
+
+// Scattered rays (origins all over the scene, directions in every octant): sorting them does
+// not pay, so the stream goes eight consecutive rays at a time, ray by ray.
+TYPED_TEST(BvhStreamOrder, ScatteredStreamsEqualBruteForceInTheirSlots) {
+    using T = TypeParam;
+    for_each_config([&](const Config& c) {
+        const std::uint64_t seed = test_seed() ^ 0x5CA77ull;
+        Rng rng(seed);
+        const auto objects = bvh_objects(rng, 3000, 1);
+        const ScenePair s = build_pair(objects, c);
+        std::vector<lanecast::Ray<T>> rays(2500);
+        for (auto& r : rays) r = to_real<T>(bvh_ray(rng, objects));
+        compare_streams<T>(s, rays, rays.size(), rng, "seed " + std::to_string(seed) + " scattered");
+    });
+}
+
+// A shuffled fan longer than one sorted segment (kOrderSegment = 2^20 rays): the second
+// segment's answers must reach their own slots too. One config (the best ISA, stable), float.
+TEST(BvhStreamSegments, AShuffledStreamLongerThanOneSortedSegment) {
+    const std::uint64_t seed = test_seed() ^ 0x5E6ull;
+    Rng rng(seed);
+    const auto objects = bvh_objects(rng, 800, 1);
+    const ScenePair s = build_pair(objects, Config{lanecast::Isa::best, lanecast::Quadratic::stable});
+    auto rays = fan<float>(rng, objects, rng.in_cube(40), (1 << 20) + 4099);
+    std::mt19937_64 g(seed);
+    std::shuffle(rays.begin(), rays.end(), g);
+    compare_streams<float>(s, rays, rays.size(), rng, "seed " + std::to_string(seed) + " two segments");
 }
 
 }  // namespace

@@ -1,16 +1,21 @@
 // Internal helpers of the packet traversal, tested directly because the traversal's own suites
 // could not see every error in them: the 8×8 bit-matrix steps of the grouped node test
-// (kernel/src/common/bit_matrix.hpp) and the float rays' box pad (kernel/src/bvh/float_pad.hpp),
+// (kernel/src/common/bit_matrix.hpp), the float rays' box pad (kernel/src/bvh/float_pad.hpp),
 // which must never be smaller than the double pad it replaces (a pad too small by a few ulps
-// would lose only rays that graze a box, which random scenes almost never have).
+// would lose only rays that graze a box, which random scenes almost never have), and the
+// stream sort's Morton spread and radix sort (kernel/src/query/stream_order.hpp), whose errors
+// would only slow streams down.
 #include "bvh/float_pad.hpp"
 #include "common/bit_matrix.hpp"
+#include "query/stream_order.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -54,6 +59,40 @@ TEST(BitMatrix, OccupiedBytesFindsEveryNonZeroByte) {
             if ((x >> (8 * c)) & 0xFFu) want |= 1u << c;
         ASSERT_EQ(occupied_bytes(x), want) << std::hex << x;
     }
+}
+
+TEST(StreamOrder, SpreadPutsBitKAtBitThreeK) {
+    for (std::uint32_t v = 0; v < 128; ++v) {
+        std::uint32_t want = 0;
+        for (int k = 0; k < 7; ++k) want |= ((v >> k) & 1u) << (3 * k);
+        ASSERT_EQ(lanecast::detail::spread3(v), want) << v;
+    }
+}
+
+TEST(StreamOrder, RadixSortOrdersByKeyAndKeepsTies) {
+    std::mt19937_64 g(0x5027);
+    for (const std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(1024), std::size_t(5000)}) {
+        std::vector<std::uint64_t> v(n), tmp(n);
+        for (std::size_t i = 0; i < n; ++i) v[i] = (g() % (i % 3 == 0 ? 16u : (1u << 30))) << 32 | i;  // many ties
+        std::vector<std::uint64_t> want = v;
+        std::stable_sort(want.begin(), want.end(), [](std::uint64_t a, std::uint64_t b) { return (a >> 32) < (b >> 32); });
+        lanecast::detail::sort_by_key(v.data(), tmp.data(), n);
+        ASSERT_EQ(v, want) << "n " << n;
+    }
+}
+
+TEST(StreamOrder, KeysGroupByOctantThenOriginThenDirection) {
+    const float o[3] = {0.1f, 0.2f, 0.3f}, far[3] = {9.0f, 0.2f, 0.3f};
+    const float d[3] = {0.5f, 0.25f, -1.0f}, near_d[3] = {0.51f, 0.25f, -1.0f}, flip[3] = {-0.5f, 0.25f, -1.0f};
+    const std::uint32_t k = lanecast::detail::ray_order_key(o, d, 1.0f);
+    EXPECT_EQ(k >> 27, 4u);                                                    // dz < 0
+    EXPECT_EQ(k >> 21, lanecast::detail::ray_order_key(o, near_d, 1.0f) >> 21);  // same octant and cell
+    EXPECT_NE(k >> 27, lanecast::detail::ray_order_key(o, flip, 1.0f) >> 27);    // another octant
+    EXPECT_NE(k >> 21, lanecast::detail::ray_order_key(far, d, 1.0f) >> 21);     // another origin cell
+    const float zero[3] = {0.0f, 0.0f, 0.0f}, nan[3] = {NAN, 0.0f, 1.0f};
+    EXPECT_EQ(lanecast::detail::ray_order_key(o, zero, 1.0f), 0x3FFFFFFFu);
+    EXPECT_EQ(lanecast::detail::ray_order_key(nan, d, 1.0f), 0x3FFFFFFFu);
+    EXPECT_EQ(lanecast::detail::ray_order_key(o, d, INFINITY) >> 30, 0u);  // a tiny extent stays a key
 }
 
 // query_box_ray's double pad, (8u + 64u)·reach [+ 64u·reach²/r_min], in long double (64-bit

@@ -92,20 +92,12 @@ struct ChildRays {
     unsigned rays[kBvhWidth];
 };
 
-/// The children of `nd` that are not empty slots.
-inline unsigned occupied_children(const BvhNode& nd) noexcept {
-    unsigned out = 0;
-    for (int c = 0; c < kBvhWidth; ++c)
-        if (nd.count[c] != 0 || nd.box[0][c] != INFINITY) out |= 1u << c;
-    return out;
-}
-
 /// Which of `rays` may enter each child of `nd`; returns the children some ray enters. Rays that
 /// share a hull are tested as one in the top kHullLevels levels (`by_hull`): all of them enter the
 /// children the hull's box test keeps. Below those levels, all rays at once where they can be
 /// grouped (`slabs`, bvh_packet_node.hpp), else ray by ray (node_hits). No box test keeps an
-/// empty slot (lower planes +inf, upper −inf: entry +inf, exit −inf); a ray whose pad is not
-/// finite enters every child that is not one.
+/// empty slot (occupied_children); a ray whose pad is not finite enters every child that is
+/// not one.
 template <class Arch, int N, class Slabs>
 [[gnu::always_inline]]
 inline unsigned child_rays(const BvhNode& nd, const PacketRays<N>& p, unsigned rays, bool by_hull, const Slabs* slabs,

@@ -104,6 +104,17 @@ inline BoxRay query_box_ray(const Bvh& bvh, const T o[3], const T d[3]) noexcept
     }
 }
 
+/// A ray's t as a box-space bound, rounded down (`below`) or up: t·BoxRay::to_box in float. A
+/// float ray's box units are its own (to_box = 1), and a float rounds to itself.
+template <class T>
+inline float box_bound_below(T t, double to_box) noexcept {
+    if constexpr (std::is_same_v<T, float>) return t; else return float_below(double(t) * to_box);
+}
+template <class T>
+inline float box_bound_above(T t, double to_box) noexcept {
+    if constexpr (std::is_same_v<T, float>) return t; else return float_above(double(t) * to_box);
+}
+
 /// Lane l of `m` as bit l (movemask where the ISA has it).
 template <class A>
 inline unsigned lane_bits(xsimd::batch_bool<float, A> m) noexcept {
@@ -130,10 +141,22 @@ inline unsigned slab_verdict(xsimd::batch<float, BoxArch<Arch>> lo, xsimd::batch
     return lane_bits<BoxArch<Arch>>(keep) << k;
 }
 
+/// The children of `nd` that are not empty slots. No box test keeps an empty slot: its lower
+/// planes are +inf and its upper −inf, so every ray's entry is +inf and its exit −inf (whatever
+/// the signs of the direction; no NaN, as the origin is finite). Only a ray whose pad is not
+/// finite, which visits every child, needs this.
+inline unsigned occupied_children(const BvhNode& nd) noexcept {
+    unsigned out = 0;
+    for (int c = 0; c < kBvhWidth; ++c)
+        if (nd.count[c] != 0 || nd.box[0][c] != INFINITY) out |= 1u << c;
+    return out;
+}
+
 /// Bit c set iff child c of `nd` may hold a hit with tmin < t <= best; `t_near` gets the
-/// entry distances (box units).
+/// entry distances (box units). Always inlined: called once per node visited, its call was 17 %
+/// of an incoherent stream at 10^4 spheres (AVX-512).
 template <class Arch>
-inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, float best_box,
+[[gnu::always_inline]] inline unsigned node_hits(const BvhNode& nd, const BoxRay& r, float tmin_box, float best_box,
                           float* t_near) noexcept {
     using F = xsimd::batch<float, BoxArch<Arch>>;
     constexpr int N = int(F::size);
@@ -163,8 +186,8 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
     struct Entry { std::uint32_t first, count; float t; };
     BvhStack<Entry> stack;
     stack.push({0, 0, -INFINITY});
-    const float tmin_box = float_below(double(tmin) * br.to_box);
-    float best_box = float_above(double(best_t) * br.to_box);
+    const float tmin_box = box_bound_below(tmin, br.to_box);
+    float best_box = box_bound_above(best_t, br.to_box);
     while (!stack.empty()) {
         const Entry e = stack.pop();
         if (e.t > best_box) continue;
@@ -187,21 +210,22 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
                     for (const int l : set_bits(S::bits(ok))) {  // candidate lanes only
                         if (ts[l] < best_t || (ts[l] == best_t && ids[l] < best_id)) best_t = ts[l], best_id = ids[l];
                     }
-                    best_box = float_above(double(best_t) * br.to_box);
+                    best_box = box_bound_above(best_t, br.to_box);
                 }
             }
             continue;
         }
         const BvhNode& nd = bvh.nodes[e.first];
         alignas(64) float tn[kBvhWidth];
-        unsigned bits = br.all ? 0xFFu : node_hits<Arch>(nd, br, tmin_box, best_box, tn);
-        if (br.all)
+        unsigned bits = 0;
+        if (br.all) {
             for (float& v : tn) v = -INFINITY;
-        const int base = stack.mark();
-        for (const int c : set_bits(bits)) {
-            if (nd.count[c] == 0 && nd.box[0][c] == INFINITY) continue;  // empty slot
-            stack.push_by_distance(base, {nd.first[c], nd.count[c], tn[c]});
+            bits = occupied_children(nd);
+        } else {
+            bits = node_hits<Arch>(nd, br, tmin_box, best_box, tn);  // never an empty slot (occupied_children)
         }
+        const int base = stack.mark();
+        for (const int c : set_bits(bits)) stack.push_by_distance(base, {nd.first[c], nd.count[c], tn[c]});
     }
     return false;
 }

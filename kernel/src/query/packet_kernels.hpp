@@ -124,13 +124,21 @@ inline void bvh_packet_query(const SceneView<T>& s, const RayLanes<T, Arch>& r, 
     if constexpr ((F & kPlanes) != 0) planes_nearest<K>(s.planes, r, g);
 }
 
-/// Nearest hits of a packet (general or coherent) with optional intervals.
+/// Whether packet_kernel and occluded_kernel walk `p` as vectors (brute force, or the BVH's
+/// packet traversal) rather than ray by ray through the BVH.
+template <class T, class Arch, class Packet>
+inline bool as_vectors(const SceneView<T>& s, const Packet& p, LaneMask mask) noexcept {
+    return s.bvh == nullptr || coherent<T, Arch>(p, mask, s.bvh->extent);
+}
+
+/// Nearest hits of a packet (general or coherent) with optional intervals; `vectors`:
+/// as_vectors(s, p, mask), which the caller may have asked already.
 template <class T, class Arch, unsigned F, class Packet>
-void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<T>* iv, HitPacket<T>& h,
-                   LaneMask mask) noexcept {
+void packet_query(const SceneView<T>& s, const Packet& p, const IntervalPacket<T>* iv, HitPacket<T>& h,
+                  LaneMask mask, bool vectors) noexcept {
     constexpr int step = kStep<T, Arch>;
     const bool ortho = is_ortho<T, F>(p);
-    if (s.bvh != nullptr && !coherent<T, Arch>(p, mask, s.bvh->extent)) {
+    if (!vectors) {
         for (int l = 0; l < kPacketSize; ++l) {
             h.t[l] = std::numeric_limits<T>::infinity(), h.id[l] = -1;
             if (((mask >> l) & 1u) == 0) continue;
@@ -160,14 +168,22 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
     }
 }
 
-/// Occlusion of a packet: bit l set iff lane l hits something within its interval.
+/// Nearest hits of a packet (general or coherent) with optional intervals.
+template <class T, class Arch, unsigned F, class Packet>
+void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<T>* iv, HitPacket<T>& h,
+                   LaneMask mask) noexcept {
+    packet_query<T, Arch, F>(s, p, iv, h, mask, as_vectors<T, Arch>(s, p, mask));
+}
+
+/// Occlusion of a packet: bit l set iff lane l hits something within its interval; `vectors`
+/// as for packet_query.
 template <class T, class Arch, unsigned F>
-LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const IntervalPacket<T>* iv,
-                         LaneMask mask) noexcept {
+LaneMask occluded_query(const SceneView<T>& s, const RayPacket<T>& p, const IntervalPacket<T>* iv, LaneMask mask,
+                        bool vectors) noexcept {
     using S = Simd<T, Arch>;
     constexpr int step = kStep<T, Arch>;
     unsigned out = 0;
-    if (s.bvh != nullptr && !coherent<T, Arch>(p, mask, s.bvh->extent)) {
+    if (!vectors) {
         for (int l = 0; l < kPacketSize; ++l) {
             if (((mask >> l) & 1u) == 0) continue;
             T o[3], d[3], lo, hi, t;
@@ -193,6 +209,13 @@ LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const Int
         }
     }
     return LaneMask(out);
+}
+
+/// Occlusion of a packet: bit l set iff lane l hits something within its interval.
+template <class T, class Arch, unsigned F>
+LaneMask occluded_kernel(const SceneView<T>& s, const RayPacket<T>& p, const IntervalPacket<T>* iv,
+                         LaneMask mask) noexcept {
+    return occluded_query<T, Arch, F>(s, p, iv, mask, as_vectors<T, Arch>(s, p, mask));
 }
 
 }  // namespace

@@ -1,13 +1,18 @@
 #pragma once
 // Entry kernels behind the stream forms of Scene::intersect and Scene::occluded: without a BVH,
 // W rays at a time through the brute-force loop (on AVX-512 float streams fill the whole
-// 16-lane register); with one, eight consecutive rays at a time as a packet (packet_kernels.hpp).
+// 16-lane register); with one, as packets of eight (packet_kernels.hpp), sorted into coherent
+// packets where that pays (stream_order.hpp).
 #include "query/packet_kernels.hpp"
+#include "query/stream_order.hpp"
 
 #include <lanecast/packet.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <new>
 
 namespace lanecast::detail {
 // Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
@@ -55,24 +60,103 @@ inline void stream_packet(const RayStream<T>& rs, std::size_t base, int n, T eps
     }
 }
 
-/// Every ray of a stream through the BVH, eight consecutive rays at a time as a packet: walked
-/// together where they are coherent (packet_kernel's and occluded_kernel's test), else ray by
-/// ray, so a stream in a coherent order (a view's rays by rows) gets the packets' speed.
+/// Rays `at[0..n)` of a stream (0 < n <= 8) as a packet with their intervals, as stream_packet.
+template <class T, class Index>
+inline void gathered_packet(const RayStream<T>& rs, const Index* at, int n, T epsilon, RayPacket<T>& p,
+                            IntervalPacket<T>& iv) noexcept {
+    for (int l = 0; l < kPacketSize; ++l) {
+        T o[3], d[3];
+        stream_ray(rs, at[l < n ? l : 0], epsilon, o, d, iv.tmin[l], iv.tmax[l]);
+        p.ox[l] = o[0], p.oy[l] = o[1], p.oz[l] = o[2], p.dx[l] = d[0], p.dy[l] = d[1], p.dz[l] = d[2];
+    }
+}
+
+/// One packet of a BVH stream: nearest hits or occlusion of `p`'s first n rays, ray l's answer
+/// stored by `put(at(l), …)`. Returns whether the packet walked the tree together.
+template <class T, class Arch, unsigned F, Walk K, class At, class Put>
+inline bool stream_packet_query(const SceneView<T>& s, const RayPacket<T>& p, const IntervalPacket<T>& iv, int n,
+                                At&& at, Put&& put) noexcept {
+    const bool vectors = as_vectors<T, Arch>(s, p, lanes_first(n));
+    if constexpr (K.any_hit) {
+        const unsigned hit = occluded_query<T, Arch, F>(s, p, &iv, lanes_first(n), vectors);
+        for (int l = 0; l < n; ++l) put(at(l), ((hit >> l) & 1u) != 0, T(0), -1);
+    } else {
+        HitPacket<T> h;
+        packet_query<T, Arch, F>(s, p, &iv, h, lanes_first(n), vectors);
+        for (int l = 0; l < n; ++l) put(at(l), false, h.t[l], h.id[l]);
+    }
+    return vectors;
+}
+
+/// Rays [base, base + m) of a stream in ray_order_key order: `order[i]` = key << 32 | position
+/// in the range (`tmp`: scratch of m values).
+template <class T>
+inline void sort_rays(const SceneView<T>& s, const RayStream<T>& rs, std::size_t base, std::size_t m,
+                      std::uint64_t* order, std::uint64_t* tmp) noexcept {
+    const float cell_scale = float(2 / s.bvh->extent);
+    for (std::size_t i = 0; i < m; ++i) {
+        const T* o = rs.origin + (base + i) * rs.stride;
+        const T* d = rs.direction + (base + i) * rs.stride;
+        order[i] = std::uint64_t(ray_order_key(o, d, cell_scale)) << 32 | i;
+    }
+    sort_by_key(order, tmp, m);
+}
+
+/// Whether sorting pays for stream `rs`: at least a quarter of the packets its first
+/// kOrderSample rays form once sorted would walk the tree together. A view's rays in any order
+/// pass; rays with scattered origins or directions (no sorted packet coherent) do not.
+template <class T, class Arch>
+inline bool sorting_pays(const SceneView<T>& s, const RayStream<T>& rs) noexcept {
+    const std::size_t m = std::min(kOrderSample, rs.count);
+    std::uint64_t order[kOrderSample], tmp[kOrderSample];
+    sort_rays(s, rs, 0, m, order, tmp);
+    std::size_t together = 0, packets = 0;
+    for (std::size_t k = 0; k < m; k += kPacketSize, ++packets) {
+        const int n = int(std::min<std::size_t>(kPacketSize, m - k));
+        std::uint32_t at[kPacketSize];
+        for (int l = 0; l < n; ++l) at[l] = std::uint32_t(order[k + std::size_t(l)]);
+        RayPacket<T> p;
+        IntervalPacket<T> iv;
+        gathered_packet(rs, at, n, s.epsilon, p, iv);
+        if (as_vectors<T, Arch>(s, p, lanes_first(n))) ++together;
+    }
+    return 4 * together >= packets;
+}
+
+/// Every ray of a stream through the BVH, as packets of eight: walked together where they are
+/// coherent (packet_kernel's and occluded_kernel's test), else ray by ray. When sorting pays
+/// (sorting_pays), the rays are sorted by ray_order_key (stream_order.hpp), kOrderSegment at a
+/// time, so that a view's rays in any order come back together into coherent packets; the
+/// order lives in scratch of 16 bytes a ray, and if that cannot be had the rays go unsorted.
+/// Otherwise eight consecutive rays at a time, as they come: that keeps a stream coherent in
+/// its own order (a view's rays by rows), and costs an incoherent one the sort of one sample.
 /// `put(i, occluded, t, id)` stores ray i's answer (nearest: t and id; `K.any_hit`: occluded).
 template <class T, class Arch, unsigned F, Walk K, class Put>
 inline void bvh_stream(const SceneView<T>& s, const RayStream<T>& rs, Put&& put) noexcept {
-    for (std::size_t base = 0; base < rs.count; base += kPacketSize) {
-        const int n = int(rs.count - base < std::size_t(kPacketSize) ? rs.count - base : std::size_t(kPacketSize));
-        RayPacket<T> p;
-        IntervalPacket<T> iv;
-        stream_packet(rs, base, n, s.epsilon, p, iv);
-        if constexpr (K.any_hit) {
-            const unsigned hit = occluded_kernel<T, Arch, F>(s, p, &iv, lanes_first(n));
-            for (int l = 0; l < n; ++l) put(base + std::size_t(l), ((hit >> l) & 1u) != 0, T(0), -1);
-        } else {
-            HitPacket<T> h;
-            packet_kernel<T, Arch, F>(s, p, &iv, h, lanes_first(n));
-            for (int l = 0; l < n; ++l) put(base + std::size_t(l), false, h.t[l], h.id[l]);
+    std::unique_ptr<std::uint64_t[]> order;
+    const std::size_t segment = std::min(kOrderSegment, rs.count);
+    if (rs.count > 2 * kPacketSize && sorting_pays<T, Arch>(s, rs)) order.reset(new (std::nothrow) std::uint64_t[2 * segment]);
+    if (order == nullptr) {
+        for (std::size_t base = 0; base < rs.count; base += kPacketSize) {
+            const int n = int(std::min<std::size_t>(kPacketSize, rs.count - base));
+            RayPacket<T> p;
+            IntervalPacket<T> iv;
+            stream_packet(rs, base, n, s.epsilon, p, iv);
+            stream_packet_query<T, Arch, F, K>(s, p, iv, n, [&](int l) { return base + std::size_t(l); }, put);
+        }
+        return;
+    }
+    for (std::size_t base = 0; base < rs.count; base += segment) {
+        const std::size_t m = std::min(segment, rs.count - base);
+        sort_rays(s, rs, base, m, order.get(), order.get() + segment);
+        for (std::size_t k = 0; k < m; k += kPacketSize) {
+            const int n = int(std::min<std::size_t>(kPacketSize, m - k));
+            std::size_t at[kPacketSize];
+            for (int l = 0; l < n; ++l) at[l] = base + std::size_t(order[k + std::size_t(l)] & 0xFFFFFFFFu);
+            RayPacket<T> p;
+            IntervalPacket<T> iv;
+            gathered_packet(rs, at, n, s.epsilon, p, iv);
+            stream_packet_query<T, Arch, F, K>(s, p, iv, n, [&](int l) { return at[l]; }, put);
         }
     }
 }
