@@ -30,11 +30,19 @@ add_executable(lanecast_bench
   alloc_meter.cpp
   scale_workload.cpp
   scale_benchmarks.cpp
+  visit_counts.cpp
   ${lanecast_bench_embree})
 target_link_libraries(lanecast_bench PRIVATE
   lanecast::kernel lanecast::scalar_ref lanecast::scenefile benchmark::benchmark lanecast::warnings)
 # The suites' accuracy bounds (one header shared with tests/kernel).
 target_include_directories(lanecast_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/bounds)
+# The visit counters instantiate the kernel's own BVH walks (kernel/src, header-only templates)
+# with their counting flag, for AVX2 with the AVX2 kernel file's flags (kernel/isa.cmake).
+find_package(xsimd REQUIRED)
+set_source_files_properties(visit_counts.cpp PROPERTIES
+  COMPILE_OPTIONS "${lanecast_isa_flags_avx2}"
+  INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/kernel/src")
+target_include_directories(lanecast_bench SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 find_package(OpenMP)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(lanecast_bench PRIVATE OpenMP::OpenMP_CXX)  # the reference renders' pixels

@@ -10,6 +10,7 @@
 #include "embree_engine.hpp"
 #include "embree_scale.hpp"
 #include "scale_workload.hpp"
+#include "visit_counts.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -65,6 +66,14 @@ std::string compare(const T* t_a, const std::int32_t* id_a, const T* t_b, const 
     return std::to_string(bad) + " of " + std::to_string(n) + (exact ? " rays differ from brute force" : " rays differ from the kernel");
 }
 
+// The BVH's visits per ray on a kernel row's own rays (visit_counts.hpp), as counters: nodes
+// and leaves entered per ray, and, where rays share them, node tests and leaf solves per ray.
+void set_visit_counters(benchmark::State& state, const RayVisits& v, bool shared) {
+    state.counters["nodes_per_ray"] = v.nodes;
+    state.counters["leaves_per_ray"] = v.leaves;
+    if (shared) state.counters["node_tests_per_ray"] = v.node_tests, state.counters["leaf_solves_per_ray"] = v.leaf_solves;
+}
+
 template <class T>
 void packet_row(const std::string& name, std::size_t n, const std::string& engine) {
     add(name, [name, n, engine](benchmark::State& state) {
@@ -96,6 +105,7 @@ void packet_row(const std::string& name, std::size_t n, const std::string& engin
         }
         set_rate_counters(state, double(rays.size() * 8));
         state.counters["ns_per_ray"] = benchmark::Counter(double(rays.size() * 8), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+        if (engine == "kernel" && sizeof(T) == 4 && visit_counts_available()) set_visit_counters(state, count_packet_visits(*f.bvh, pf), true);
     });
 }
 
@@ -145,6 +155,7 @@ void stream_row(const std::string& name, std::size_t n, const std::string& engin
         }
         set_rate_counters(state, double(rays.size()));
         state.counters["ns_per_ray"] = benchmark::Counter(double(rays.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+        if (engine == "kernel" && sizeof(T) == 4 && visit_counts_available()) set_visit_counters(state, count_stream_visits(*f.bvh, rf), true);
     });
 }
 
@@ -198,6 +209,7 @@ void occluded_row(const std::string& name, std::size_t n, bool packets, const st
         }
         set_rate_counters(state, double(rays.size()));
         state.counters["ns_per_ray"] = benchmark::Counter(double(rays.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+        if (engine == "kernel" && !packets && visit_counts_available()) set_visit_counters(state, count_occluded_visits(*f.bvh, rays, iv), true);
     });
 }
 

@@ -20,3 +20,11 @@ target_include_directories(rounding_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/sr
 # kernel/src/bvh/float_pad.hpp), internal helpers tested directly.
 lanecast_add_test(packet_bits_test packet_bits_test.cpp)
 target_include_directories(packet_bits_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+
+# The walks' visit counting (kernel/src/bvh/bvh_counts.hpp), instantiated for AVX2 as the
+# benchmarks' visit counters are (bench/perf/visit_counts.cpp).
+find_package(xsimd REQUIRED)
+lanecast_add_test(visit_counts_test visit_counts_test.cpp)
+target_include_directories(visit_counts_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+target_include_directories(visit_counts_test SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(visit_counts_test PRIVATE ${lanecast_isa_flags_avx2})

@@ -20,6 +20,7 @@
 #include <lanecast/packet.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -157,11 +158,13 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
         const unsigned rays = entering<Arch>(p, e.rays, e.t);
         if (rays == 0) continue;
         if (e.count > 0) {
+            if constexpr (K.count) ++visit_counts.leaves, visit_counts.ray_leaves += unsigned(std::popcount(rays));
             if (leaf_hits<F, K>(sp, e.first, e.count, r, g)) return true;
             narrow<K>(p, g);
             continue;
         }
         const BvhNode& nd = bvh.nodes[e.first];
+        if constexpr (K.count) ++visit_counts.nodes, visit_counts.ray_nodes += unsigned(std::popcount(rays));
         ChildRays ch;
         const unsigned kept = child_rays<Arch>(nd, p, rays, p.hull && e.depth < kHullLevels, grouped ? &slabs : nullptr, ch);
         push_children(stack, nd, ch, kept, e.depth + 1);

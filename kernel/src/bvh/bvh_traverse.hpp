@@ -17,6 +17,7 @@
 // Ray Traversal"). A box is skipped only if its (padded) entry lies beyond the nearest t or
 // its exit at or before tmin.
 #include "bvh/bvh.hpp"
+#include "bvh/bvh_counts.hpp"
 #include "bvh/bvh_stack.hpp"
 #include "bvh/float_pad.hpp"
 #include "common/set_bits.hpp"
@@ -192,6 +193,7 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
         const Entry e = stack.pop();
         if (e.t > best_box) continue;
         if (e.count > 0) {
+            if constexpr (K.count) ++visit_counts.leaves, ++visit_counts.ray_leaves;
             for (std::uint32_t i = e.first; i < e.first + e.count; i += W) {
                 typename S::M ok;
                 const Batch3<T, Arch> centre{B::load_unaligned(sp.cx + i), B::load_unaligned(sp.cy + i),
@@ -216,6 +218,7 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
             continue;
         }
         const BvhNode& nd = bvh.nodes[e.first];
+        if constexpr (K.count) ++visit_counts.nodes, ++visit_counts.ray_nodes;
         alignas(64) float tn[kBvhWidth];
         unsigned bits = 0;
         if (br.all) {

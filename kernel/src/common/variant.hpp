@@ -19,6 +19,7 @@ struct Walk {
     bool paired = false;   ///< 16-lane float: lanes 2l, 2l + 1 hold ray l against two objects (Fetch)
     bool ortho = false;    ///< d = (0, 0, −1): the divide-free solve of ortho_solve.hpp
     bool any_hit = false;  ///< occlusion: whether some root lies in the interval (docs/design.md §14)
+    bool count = false;    ///< BVH walks tally their visits (bvh_counts.hpp; the benchmarks only)
 };
 
 }  // namespace lanecast::detail

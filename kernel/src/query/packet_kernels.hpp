@@ -132,8 +132,9 @@ inline bool as_vectors(const SceneView<T>& s, const Packet& p, LaneMask mask) no
 }
 
 /// Nearest hits of a packet (general or coherent) with optional intervals; `vectors`:
-/// as_vectors(s, p, mask), which the caller may have asked already.
-template <class T, class Arch, unsigned F, class Packet>
+/// as_vectors(s, p, mask), which the caller may have asked already. `Count`: the BVH walks
+/// tally their visits (Walk::count).
+template <class T, class Arch, unsigned F, class Packet, bool Count = false>
 void packet_query(const SceneView<T>& s, const Packet& p, const IntervalPacket<T>* iv, HitPacket<T>& h,
                   LaneMask mask, bool vectors) noexcept {
     constexpr int step = kStep<T, Arch>;
@@ -145,9 +146,9 @@ void packet_query(const SceneView<T>& s, const Packet& p, const IntervalPacket<T
             T o[3], d[3], lo, hi;
             packet_ray(p, iv, l, s.epsilon, o, d, lo, hi);
             if (ortho)
-                bvh_query<T, Arch, F, Walk{.ortho = true}>(s, o, d, lo, hi, h.t[l], h.id[l]);
+                bvh_query<T, Arch, F, Walk{.ortho = true, .count = Count}>(s, o, d, lo, hi, h.t[l], h.id[l]);
             else
-                bvh_query<T, Arch, F, Walk{}>(s, o, d, lo, hi, h.t[l], h.id[l]);
+                bvh_query<T, Arch, F, Walk{.count = Count}>(s, o, d, lo, hi, h.t[l], h.id[l]);
         }
         return;
     }
@@ -156,9 +157,9 @@ void packet_query(const SceneView<T>& s, const Packet& p, const IntervalPacket<T
         auto g = Gather<T, Arch, false>::start(r.tmax);
         if (s.bvh != nullptr) {
             if (ortho)
-                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
+                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>, .ortho = true, .count = Count}>(s, r, g);
             else
-                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>}>(s, r, g);
+                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>, .count = Count}>(s, r, g);
         } else if (ortho) {
             traverse<F, Walk{.paired = kPaired<T, Arch>, .ortho = true}>(s, r, g);
         } else {
@@ -176,8 +177,8 @@ void packet_kernel(const SceneView<T>& s, const Packet& p, const IntervalPacket<
 }
 
 /// Occlusion of a packet: bit l set iff lane l hits something within its interval; `vectors`
-/// as for packet_query.
-template <class T, class Arch, unsigned F>
+/// and `Count` as for packet_query.
+template <class T, class Arch, unsigned F, bool Count = false>
 LaneMask occluded_query(const SceneView<T>& s, const RayPacket<T>& p, const IntervalPacket<T>* iv, LaneMask mask,
                         bool vectors) noexcept {
     using S = Simd<T, Arch>;
@@ -189,7 +190,7 @@ LaneMask occluded_query(const SceneView<T>& s, const RayPacket<T>& p, const Inte
             T o[3], d[3], lo, hi, t;
             std::int32_t id;
             packet_ray(p, iv, l, s.epsilon, o, d, lo, hi);
-            if (bvh_query<T, Arch, F, Walk{.any_hit = true}>(s, o, d, lo, hi, t, id)) out |= 1u << l;
+            if (bvh_query<T, Arch, F, Walk{.any_hit = true, .count = Count}>(s, o, d, lo, hi, t, id)) out |= 1u << l;
         }
         return LaneMask(out);
     }
@@ -198,7 +199,7 @@ LaneMask occluded_query(const SceneView<T>& s, const RayPacket<T>& p, const Inte
         auto g = Gather<T, Arch, true>::start(r.tmax);
         if (xsimd::any(r.valid)) {
             if (s.bvh != nullptr)
-                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
+                bvh_packet_query<F, Walk{.paired = kPaired<T, Arch>, .any_hit = true, .count = Count}>(s, r, g);
             else
                 traverse<F, Walk{.paired = kPaired<T, Arch>, .any_hit = true}>(s, r, g);
         }

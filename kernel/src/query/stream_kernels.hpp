@@ -78,11 +78,11 @@ inline bool stream_packet_query(const SceneView<T>& s, const RayPacket<T>& p, co
                                 At&& at, Put&& put) noexcept {
     const bool vectors = as_vectors<T, Arch>(s, p, lanes_first(n));
     if constexpr (K.any_hit) {
-        const unsigned hit = occluded_query<T, Arch, F>(s, p, &iv, lanes_first(n), vectors);
+        const unsigned hit = occluded_query<T, Arch, F, K.count>(s, p, &iv, lanes_first(n), vectors);
         for (int l = 0; l < n; ++l) put(at(l), ((hit >> l) & 1u) != 0, T(0), -1);
     } else {
         HitPacket<T> h;
-        packet_query<T, Arch, F>(s, p, &iv, h, lanes_first(n), vectors);
+        packet_query<T, Arch, F, RayPacket<T>, K.count>(s, p, &iv, h, lanes_first(n), vectors);
         for (int l = 0; l < n; ++l) put(at(l), false, h.t[l], h.id[l]);
     }
     return vectors;

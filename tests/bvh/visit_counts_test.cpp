@@ -1,0 +1,68 @@
+// The BVH walks' visit counting (kernel/src/bvh/bvh_counts.hpp, Walk::count), which the
+// benchmarks' nodes_per_ray and leaves_per_ray report: the library's own walks for AVX2,
+// instantiated here with the counting flag as bench/perf/visit_counts.cpp does. Exact counts
+// where they are known: a ray that misses the root box tests the root and nothing else; eight
+// copies of one ray in a packet enter what that ray enters, eight times over, in one walk.
+#include "query/stream_kernels.hpp"
+#include "scene/scene_impl.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace {
+
+using lanecast::detail::visit_counts;
+using lanecast::detail::VisitCounts;
+constexpr unsigned kSpheres = lanecast::detail::kSpheres;
+
+lanecast::Scene cloud() {
+    std::mt19937_64 g(0xC0017);
+    std::uniform_real_distribution<double> u(-1, 1);
+    lanecast::SceneBuilder b;
+    b.accel(lanecast::Accel::bvh);
+    for (int i = 0; i < 4000; ++i) b.add(lanecast::SphereDesc{{u(g), u(g), u(g)}, 0.02, {1, 1, 1}});
+    return *b.build(lanecast::Precisions::float_only);
+}
+
+VisitCounts one_ray(const lanecast::Scene& s, const lanecast::Ray<float>& r) {
+    visit_counts = {};
+    const lanecast::RayStream<float> rs{&r.ox, &r.dx, 1, 6};
+    lanecast::detail::bvh_stream<float, xsimd::avx2, kSpheres, lanecast::detail::Walk{.count = true}>(
+        s.impl().soa<float>().view, rs, [](std::size_t, bool, float, std::int32_t) {});
+    return visit_counts;
+}
+
+TEST(VisitCounts, ARayMissingTheRootBoxTestsOnlyTheRoot) {
+    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "the counting walks are compiled for AVX2";
+    const lanecast::Scene s = cloud();
+    const VisitCounts c = one_ray(s, {5, 5, 5, 1, 0, 0});  // away from the cloud
+    EXPECT_EQ(c.nodes, 1u);
+    EXPECT_EQ(c.ray_nodes, 1u);
+    EXPECT_EQ(c.leaves, 0u);
+}
+
+TEST(VisitCounts, EightCopiesOfARayEnterWhatItEntersEightTimesInOneWalk) {
+    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "the counting walks are compiled for AVX2";
+    const lanecast::Scene s = cloud();
+    const lanecast::Ray<float> r{0.05f, 0.1f, 4.0f, 0.01f, -0.02f, -1.0f};  // through the cloud
+    const VisitCounts single = one_ray(s, r);
+    EXPECT_GE(single.nodes, 2u);
+    EXPECT_GE(single.leaves, 1u);
+    EXPECT_EQ(single.ray_nodes, single.nodes);
+    lanecast::RayPacket<float> p{};
+    for (int l = 0; l < 8; ++l) p.ox[l] = r.ox, p.oy[l] = r.oy, p.oz[l] = r.oz, p.dx[l] = r.dx, p.dy[l] = r.dy, p.dz[l] = r.dz;
+    const auto& v = s.impl().soa<float>().view;
+    ASSERT_TRUE((lanecast::detail::as_vectors<float, xsimd::avx2>(v, p, 0xFF)));
+    visit_counts = {};
+    lanecast::HitPacket<float> h;
+    lanecast::detail::packet_query<float, xsimd::avx2, kSpheres, lanecast::RayPacket<float>, true>(v, p, nullptr, h, 0xFF, true);
+    EXPECT_EQ(visit_counts.nodes, single.nodes);
+    EXPECT_EQ(visit_counts.leaves, single.leaves);
+    EXPECT_EQ(visit_counts.ray_nodes, 8 * single.nodes);
+    EXPECT_EQ(visit_counts.ray_leaves, 8 * single.leaves);
+}
+
+}  // namespace
