@@ -1,7 +1,9 @@
 #include "bench_util.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
+#include <string_view>
 
 namespace lanecast::bench {
 
@@ -44,6 +46,11 @@ benchmark::internal::Benchmark* add(const std::string& name, std::function<void(
     return benchmark::RegisterBenchmark(name.c_str(), [fn = std::move(fn)](benchmark::State& s) { fn(s); })
         ->Unit(benchmark::kMillisecond)
         ->MinTime(0.1);
+}
+
+bool huge_enabled() {
+    const char* huge = std::getenv("LANECAST_BENCH_HUGE");
+    return huge != nullptr && std::string_view(huge) == "1";
 }
 
 }  // namespace lanecast::bench

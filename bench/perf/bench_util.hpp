@@ -39,4 +39,8 @@ void set_rate_counters(benchmark::State& state, double rays_per_iter, double tes
 /// time of one thread would not measure them); on an idle machine the two agree for one thread.
 benchmark::internal::Benchmark* add(const std::string& name, std::function<void(benchmark::State&)> fn);
 
+/// Whether the rows of 10^7 spheres are registered: the environment variable
+/// LANECAST_BENCH_HUGE=1 (they take minutes and gigabytes, so never in CI).
+[[nodiscard]] bool huge_enabled();
+
 }  // namespace lanecast::bench

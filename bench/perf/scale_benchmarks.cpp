@@ -1,5 +1,6 @@
 // scale/<n>/<pinhole|incoherent|pinhole-shuffled>/<packet|stream>/<engine>/<precision>, occluded/<n>/<packet|stream>/
-// <engine>/float, crossover/<n>/... and build/<n>/<kernel|embree> (docs/design.md §9, §12). Engines: kernel (the BVH
+// <engine>/float (n = 10^3 … 10^6; 10^7 too with LANECAST_BENCH_HUGE=1, without brute force), crossover/<n>/... and
+// build/<n>/<kernel|embree> (docs/design.md §9, §12). Engines: kernel (the BVH
 // the scene builds), kernel_bruteforce (Accel::none; on n >= 10^5 a 1/16 subset of the rays, so
 // that a pass stays short — rays/s is per ray either way), embree. Every row is checked before
 // timing: the BVH against brute force bit for bit, Embree against the kernel within float's
@@ -20,6 +21,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace lanecast::bench {
 
@@ -241,19 +243,22 @@ void build_row(std::size_t n, const std::string& engine) {
 }  // namespace
 
 void register_scale_benchmarks() {
-    for (const std::size_t n : kScaleCounts) {
+    std::vector<std::size_t> counts(std::begin(kScaleCounts), std::end(kScaleCounts));
+    if (huge_enabled()) counts.push_back(10000000);  // no brute-force rows: a pass would take minutes
+    for (const std::size_t n : counts) {
         const std::string s = std::to_string(n);
+        const bool brute = n < 10000000;
         packet_row<float>("scale/" + s + "/pinhole/packet/kernel/float", n, "kernel");
         packet_row<double>("scale/" + s + "/pinhole/packet/kernel/double", n, "kernel");
-        packet_row<float>("scale/" + s + "/pinhole/packet/kernel_bruteforce/float", n, "kernel_bruteforce");
+        if (brute) packet_row<float>("scale/" + s + "/pinhole/packet/kernel_bruteforce/float", n, "kernel_bruteforce");
         stream_row<float>("scale/" + s + "/incoherent/stream/kernel/float", n, "kernel");
         stream_row<double>("scale/" + s + "/incoherent/stream/kernel/double", n, "kernel");
-        stream_row<float>("scale/" + s + "/incoherent/stream/kernel_bruteforce/float", n, "kernel_bruteforce");
+        if (brute) stream_row<float>("scale/" + s + "/incoherent/stream/kernel_bruteforce/float", n, "kernel_bruteforce");
         stream_row<float>("scale/" + s + "/pinhole-shuffled/stream/kernel/float", n, "kernel", "pinhole-shuffled");
         for (const bool packets : {true, false}) {
             const std::string o = "occluded/" + s + (packets ? "/packet/" : "/stream/");
             occluded_row(o + "kernel/float", n, packets, "kernel");
-            occluded_row(o + "kernel_bruteforce/float", n, packets, "kernel_bruteforce");
+            if (brute) occluded_row(o + "kernel_bruteforce/float", n, packets, "kernel_bruteforce");
             if (embree_available()) occluded_row(o + "embree/float", n, packets, "embree");
         }
         if (embree_available()) {

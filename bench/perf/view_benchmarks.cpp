@@ -22,11 +22,9 @@
 #include "view_check.hpp"
 #include "view_packets.hpp"
 
-#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace lanecast::bench {
@@ -150,11 +148,6 @@ void embree_row(const std::string& name, std::size_t n, const ViewSetup& v) {
         if (skip_on_error(st, error)) return;
         time_frames(st, frame, v.plane, 1, fill);
     });
-}
-
-bool huge_enabled() {
-    const char* huge = std::getenv("LANECAST_BENCH_HUGE");
-    return huge != nullptr && std::string_view(huge) == "1";
 }
 
 }  // namespace
