@@ -155,6 +155,7 @@ bool bvh_packet(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>
     if (p.live != 0) stack.push({0, 0, -INFINITY, p.live, 0});
     while (!stack.empty()) {
         const PacketEntry e = stack.pop();
+        if (!stack.empty()) prefetch_entry(sp, bvh, stack.top().first, stack.top().count);
         const unsigned rays = entering<Arch>(p, e.rays, e.t);
         if (rays == 0) continue;
         if (e.count > 0) {

@@ -177,6 +177,20 @@ template <class Arch>
     return bits;
 }
 
+/// Starts loading what a walk visits next, when it pops an entry: a node's boxes, or a leaf's
+/// first spheres (at 10^5–10^6 spheres most visits miss the caches; prefetching at the push
+/// measured nothing, as the nearest child is popped at once).
+template <class T>
+[[gnu::always_inline]]
+inline void prefetch_entry(const SphereView<T>& sp, const Bvh& bvh, std::uint32_t first, std::uint32_t count) noexcept {
+    if (count == 0) {
+        const char* node = reinterpret_cast<const char*>(&bvh.nodes[first]);
+        for (int line = 0; line < int(sizeof(BvhNode)); line += 64) __builtin_prefetch(node + line);
+        return;
+    }
+    for (const T* a : {sp.cx, sp.cy, sp.cz, sp.r2, sp.id}) __builtin_prefetch(a + first);
+}
+
 /// The nearest hit (or, `K.any_hit`, whether any) of the one ray broadcast in `r` over the BVH's
 /// spheres. `best_t`/`best_id` start at (tmax, −1); t stays in r's (rescaled) units.
 template <unsigned F, Walk K, class T, class Arch>
@@ -192,6 +206,7 @@ bool bvh_ray(const SphereView<T>& sp, const Bvh& bvh, const RayLanes<T, Arch>& r
     float best_box = box_bound_above(best_t, br.to_box);
     while (!stack.empty()) {
         const Entry e = stack.pop();
+        if (!stack.empty()) prefetch_entry(sp, bvh, stack.top().first, stack.top().count);
         if (e.t > best_box) continue;
         if (e.count > 0) {
             if constexpr (K.count) ++visit_counts.leaves, ++visit_counts.ray_leaves;
