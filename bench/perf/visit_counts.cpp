@@ -1,7 +1,8 @@
 // The counting walks (visit_counts.hpp): the library's packet and stream kernels for AVX2,
 // instantiated here with Walk::count. Compiled with the AVX2 kernel file's flags
-// (bench/perf/CMakeLists.txt); counts do not depend on the ISA, since every ISA's box tests keep
-// the same children (bvh_packet_node.hpp) and its solves give the same t.
+// (bench/perf/CMakeLists.txt). AVX-512 walks the same: 8 rays a packet, box tests that keep the
+// same children (bvh_packet_node.hpp), solves that give the same t. (SSE4.2 walks a packet as
+// two vectors of 4 rays, so its counts differ.)
 #include "visit_counts.hpp"
 
 #include "query/stream_kernels.hpp"

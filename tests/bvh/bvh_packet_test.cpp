@@ -1,7 +1,8 @@
 // The packet traversal (kernel/src/bvh/bvh_packet.hpp) on packets whose rays cannot share one
 // interval hull, so that the tree is walked ray by ray inside the packet: double directions
 // beyond 2^±60 (the box test rescales each such ray), mixed with ordinary ones, in general
-// and coherent packets. Same id and t bits as brute force.
+// and coherent packets; and rays whose box-space origins overflow float. Same id and t bits as
+// brute force.
 #include "bvh_scenes.hpp"
 #include "packets.hpp"
 
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace lctest {
 namespace {
@@ -52,6 +54,42 @@ TEST(BvhPacket, RaysThatCannotShareAHull) {
             ASSERT_EQ(s.brute.intersect(cp, a), lanecast::Status::ok);
             ASSERT_EQ(s.bvh.intersect(cp, b), lanecast::Status::ok);
             expect_same(a, b, at + " coherent 2^70");
+        }
+    });
+}
+
+// Rays whose padded origins leave float's range when the boxes' float space is entered: a double
+// origin beyond FLT_MAX, a float one within a pad of it. Their ∞ − ∞ slab terms would keep the
+// empty slots of a small tree's root (which point back at the root) unless such rays visit
+// every occupied child; the walk must end, with brute force's answers, alone, in packets and in
+// streams.
+TEST(BvhPacket, RaysWhoseBoxSpaceOriginsOverflowFloat) {
+    for_each_config([&](const Config& c) {
+        std::vector<ObjectDesc> objects;
+        Rng rng(test_seed() ^ 0x0F10ull);
+        for (int i = 0; i < 20; ++i) objects.push_back(sphere(rng.in_cube(5), 0.5));  // 2 leaves, 6 empty slots
+        objects.push_back(sphere({0, 0, 0}, 1));  // on the rays' axis
+        const ScenePair s = build_pair(objects, c);
+        const lanecast::Ray<double> d_rays[] = {{-1e40, -1e40, -1e40, 1, 1, 1}, {1e39, 0, 0, -1, 0, 0},
+                                                {-1e40, 2, 3, 1, 0, 0}};
+        for (const auto& r : d_rays) {
+            std::vector<lanecast::Ray<double>> rays(8, r);
+            std::vector<lanecast::Hit<double>> a(8), b(8);
+            ASSERT_EQ(s.brute.intersect(std::span<const lanecast::Ray<double>>(rays), std::span(a)), lanecast::Status::ok);
+            ASSERT_EQ(s.bvh.intersect(std::span<const lanecast::Ray<double>>(rays), std::span(b)), lanecast::Status::ok);
+            for (int l = 0; l < 8; ++l) ASSERT_EQ(a[std::size_t(l)].id, b[std::size_t(l)].id) << "double ray " << r.ox << " lane " << l;
+        }
+        const lanecast::Ray<float> f_rays[] = {{3.4e38f, 0, 0, -1, 0, 0}, {-3.4e38f, 0.1f, 0.2f, 1, 0, 0},
+                                               {3.4e38f, 3.4e38f, 0, -1, -1, 0}};
+        for (const auto& r : f_rays) {
+            std::vector<lanecast::Ray<float>> rays(8, r);
+            std::vector<lanecast::Hit<float>> a(8), b(8);
+            ASSERT_EQ(s.brute.intersect(std::span<const lanecast::Ray<float>>(rays), std::span(a)), lanecast::Status::ok);
+            ASSERT_EQ(s.bvh.intersect(std::span<const lanecast::Ray<float>>(rays), std::span(b)), lanecast::Status::ok);
+            for (int l = 0; l < 8; ++l) {
+                ASSERT_EQ(a[std::size_t(l)].id, b[std::size_t(l)].id) << "float ray " << r.ox << " lane " << l;
+                ASSERT_EQ(std::memcmp(&a[std::size_t(l)].t, &b[std::size_t(l)].t, sizeof(float)), 0) << "float ray " << r.ox;
+            }
         }
     });
 }

@@ -93,6 +93,8 @@ TEST(StreamOrder, KeysGroupByOctantThenOriginThenDirection) {
     EXPECT_EQ(lanecast::detail::ray_order_key(o, zero, 1.0f), 0x3FFFFFFFu);
     EXPECT_EQ(lanecast::detail::ray_order_key(nan, d, 1.0f), 0x3FFFFFFFu);
     EXPECT_EQ(lanecast::detail::ray_order_key(o, d, INFINITY) >> 30, 0u);  // a tiny extent stays a key
+    const float tiny[3] = {1e-37f, 0.0f, -0.0f};  // 127.99 / max|d| would overflow
+    EXPECT_EQ(lanecast::detail::ray_order_key(o, tiny, 1.0f) & 0x1FFFFFu, lanecast::detail::spread3(127));
 }
 
 // query_box_ray's double pad, (8u + 64u)·reach [+ 64u·reach²/r_min], in long double (64-bit

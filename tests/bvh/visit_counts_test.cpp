@@ -3,6 +3,7 @@
 // instantiated here with the counting flag as bench/perf/visit_counts.cpp does. Exact counts
 // where they are known: a ray that misses the root box tests the root and nothing else; eight
 // copies of one ray in a packet enter what that ray enters, eight times over, in one walk.
+// And, with the same walks at hand, the streams' choice to sort (sorting_pays).
 #include "query/stream_kernels.hpp"
 #include "scene/scene_impl.hpp"
 
@@ -27,11 +28,14 @@ lanecast::Scene cloud() {
     return *b.build(lanecast::Precisions::float_only);
 }
 
+// One ray's walk, the single-ray traversal (bvh_traverse.hpp).
 VisitCounts one_ray(const lanecast::Scene& s, const lanecast::Ray<float>& r) {
     visit_counts = {};
-    const lanecast::RayStream<float> rs{&r.ox, &r.dx, 1, 6};
-    lanecast::detail::bvh_stream<float, xsimd::avx2, kSpheres, lanecast::detail::Walk{.count = true}>(
-        s.impl().soa<float>().view, rs, [](std::size_t, bool, float, std::int32_t) {});
+    const float o[3] = {r.ox, r.oy, r.oz}, d[3] = {r.dx, r.dy, r.dz};
+    float t = 0;
+    std::int32_t id = 0;
+    lanecast::detail::bvh_query<float, xsimd::avx2, kSpheres, lanecast::detail::Walk{.count = true}>(
+        s.impl().soa<float>().view, o, d, float(s.epsilon()), INFINITY, t, id);
     return visit_counts;
 }
 
@@ -63,6 +67,26 @@ TEST(VisitCounts, EightCopiesOfARayEnterWhatItEntersEightTimesInOneWalk) {
     EXPECT_EQ(visit_counts.leaves, single.leaves);
     EXPECT_EQ(visit_counts.ray_nodes, 8 * single.nodes);
     EXPECT_EQ(visit_counts.ray_leaves, 8 * single.leaves);
+}
+
+// Whether a stream is sorted into packets (stream_kernels.hpp, sorting_pays): one eye's rays in
+// random order are, rays from scattered origins in every direction are not.
+TEST(StreamSort, AShuffledViewIsSortedScatteredRaysAreNot) {
+    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "the walks here are compiled for AVX2";
+    const lanecast::Scene s = cloud();
+    std::mt19937_64 g(0x50A7);
+    std::uniform_real_distribution<float> u(-1, 1);
+    std::vector<lanecast::Ray<float>> view, scattered;
+    for (int k = 0; k < 4096; ++k) {
+        view.push_back({0, 0, 4, 0.25f * u(g), 0.25f * u(g), -1});  // uniform over the window: a view in random order
+        scattered.push_back({u(g), u(g), u(g), u(g), u(g), u(g)});
+    }
+    const auto& v = s.impl().soa<float>().view;
+    const auto stream = [](const std::vector<lanecast::Ray<float>>& r) {
+        return lanecast::RayStream<float>{&r.data()->ox, &r.data()->dx, r.size(), 6};
+    };
+    EXPECT_TRUE((lanecast::detail::sorting_pays<float, xsimd::avx2>(v, stream(view))));
+    EXPECT_FALSE((lanecast::detail::sorting_pays<float, xsimd::avx2>(v, stream(scattered))));
 }
 
 }  // namespace

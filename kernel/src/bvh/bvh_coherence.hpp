@@ -70,9 +70,10 @@ inline void lane_range(xsimd::batch<float, A> v, unsigned live, float& lo, float
     for (const int l : set_bits(live)) lo = std::min(lo, a[l]), hi = std::max(hi, a[l]);
 }
 
-/// coherent_lanes for 8 float rays in one vector of BoxArch (8 lanes on AVX2 and AVX-512):
-/// the same decision, each lane's terms in float. Lanes beyond float's range or with a zero
-/// direction are ignored, as there.
+/// coherent_lanes for 8 float rays in one vector of BoxArch (8 lanes on AVX2 and AVX-512), each
+/// lane's terms in float: the same test, whose decision float rounding of d/m (or an |o| sum
+/// beyond float's range, a lane then ignored) can change at the margins, which changes only
+/// the speed. Lanes beyond float's range or with a zero direction are ignored, as there.
 template <class Arch>
 inline bool coherent_float(const RayPacket<float>& p, LaneMask mask, double extent) noexcept {
     using A = BoxArch<Arch>;

@@ -80,7 +80,11 @@ inline PacketRays<kRays<T, Arch, K>> packet_rays(const Bvh& bvh, const RayLanes<
             by_ray(B(1.0f) / d[k]).store_aligned(p.inv[k]);
         }
         by_ray(r.eps).store_aligned(p.tmin_box), by_ray(r.tmax).store_aligned(p.best_box);
-        const unsigned all = Simd<float, Arch>::bits(!(pad <= B(1e38f)));
+        // As box_ray: a pad, or a shifted origin, that is not finite makes the ray visit every child.
+        auto off = !(pad <= B(1e38f));
+        for (int k = 0; k < 3; ++k)
+            off = off | !(xsimd::abs(o[k]) + float_grown(a[k], pad) <= B(3.4028235e38f));
+        const unsigned all = Simd<float, Arch>::bits(off);
         const T* dirs[3] = {dx, dy, dz};
         for (int l = 0; l < kRays<T, Arch, K>; ++l) {
             const int k = kLane<K> * l;

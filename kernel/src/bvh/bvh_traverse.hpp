@@ -1,6 +1,6 @@
 #pragma once
 // Single-ray traversal of the 8-wide BVH (bvh.hpp): the 8 child boxes of a node against one
-// ray in one vector per slab, children visited near to far (an occlusion query: in slot order),
+// ray in one vector per slab, children visited near to far (an occlusion query: in any order),
 // culled by the current nearest t;
 // leaves are W spheres per vector with the same solve as the brute-force loop, so t is the
 // same bit for bit. The traversal order is not id order: exact ties go to the lower id.
@@ -49,8 +49,16 @@ struct BoxRay {
     float inv[3];
     int near[3];             ///< index of the near plane per axis (0..2 lower, 3..5 upper)
     double to_box;           ///< 2^e
-    bool all;                ///< the pad is not finite: visit every leaf
+    bool all;                ///< the pad or a shifted origin is not finite: visit every leaf
 };
+
+/// Whether a shifted origin stayed in float's range. One that did not (a double origin beyond
+/// it, or a float one within a pad of FLT_MAX) would make ∞ − ∞ slab terms, which the box test
+/// drops, so that an empty slot (planes ±inf) could be kept: such a ray visits every child
+/// that is not empty instead (BoxRay::all).
+inline bool box_origin_finite(float lo, float hi) noexcept {
+    return std::fabs(lo) <= 3.4028235e38f && std::fabs(hi) <= 3.4028235e38f;
+}
 
 template <class T>
 BoxRay box_ray(const T o[3], const T d[3], double pad) noexcept {
@@ -69,6 +77,7 @@ BoxRay box_ray(const T o[3], const T d[3], double pad) noexcept {
         b.o_lo[a] = float(double(o[a]) + grown);
         b.o_hi[a] = float(double(o[a]) - grown);
         b.near[a] = std::signbit(db) ? a + 3 : a;
+        b.all = b.all || !box_origin_finite(b.o_lo[a], b.o_hi[a]);
     }
     return b;
 }
@@ -86,6 +95,7 @@ inline BoxRay float_query_box_ray(const Bvh& bvh, unsigned textbook, const float
         b.o_lo[a] = o[a] + grown;
         b.o_hi[a] = o[a] - grown;
         b.near[a] = std::signbit(d[a]) ? a + 3 : a;
+        b.all = b.all || !box_origin_finite(b.o_lo[a], b.o_hi[a]);
     }
     return b;
 }
@@ -145,8 +155,8 @@ inline unsigned slab_verdict(xsimd::batch<float, BoxArch<Arch>> lo, xsimd::batch
 
 /// The children of `nd` that are not empty slots. No box test keeps an empty slot: its lower
 /// planes are +inf and its upper −inf, so every ray's entry is +inf and its exit −inf (whatever
-/// the signs of the direction; no NaN, as the origin is finite). Only a ray whose pad is not
-/// finite, which visits every child, needs this.
+/// the signs of the direction; no NaN, as the shifted origins are finite, box_origin_finite).
+/// Only a ray with BoxRay::all, which visits every child, needs this.
 inline unsigned occupied_children(const BvhNode& nd) noexcept {
     unsigned out = 0;
     for (int c = 0; c < kBvhWidth; ++c)

@@ -8,6 +8,8 @@
 #include "common/variant.hpp"
 
 namespace lanecast::detail {
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
 
 /// Sets Bvh::extent_f and Bvh::textbook_f from `extent` and `min_radius`.
 inline void set_float_pad_terms(Bvh& bvh) noexcept {
@@ -17,9 +19,10 @@ inline void set_float_pad_terms(Bvh& bvh) noexcept {
 
 /// The pad of query_box_ray for float rays, in float arithmetic (V: float, or a vector of
 /// floats): reach·72u [+ reach·(reach·64u/r_min)], from Bvh::extent_f and Bvh::textbook_f, which
-/// are rounded up. Its at most 8 further roundings cost less than 9u relative (every term is
-/// non-negative); the factor 1 + 2^−18 = 1 + 64u on each constant makes the float pad at least the
-/// real pad of query_box_ray's bound.
+/// are rounded up. Every term is non-negative, so its roundings compose: reach's 3, and on the
+/// textbook term reach's twice more, two products and the sum, under 10u relative in all; the
+/// factor 1 + 2^−18 = 1 + 64u on each constant makes the float pad at least the real pad of
+/// query_box_ray's bound.
 template <unsigned F, class V>
 inline V float_box_pad(const Bvh& bvh, V ax, V ay, V az) noexcept {
     constexpr float c = float(72 * 0x1p-24 * (1 + 0x1p-18));  // exact: 72·2^−24 + 72·2^−42 fits 24 bits
@@ -38,4 +41,5 @@ inline V float_grown(V abs_o, V pad) noexcept {
     return pad + V(0x1p-21f) * (abs_o + pad);
 }
 
+}  // namespace
 }  // namespace lanecast::detail

@@ -4,6 +4,8 @@
 #include <cstdint>
 
 namespace lanecast::detail {
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
 
 /// The transpose of an 8×8 bit matrix, byte r bit c ↦ byte c bit r: three delta swaps of
 /// off-diagonal blocks, 1×1, 2×2, then 4×4 (Warren, "Hacker's Delight", §7-3).
@@ -23,4 +25,5 @@ inline unsigned occupied_bytes(std::uint64_t x) noexcept {
     return unsigned(((x & 0x0101010101010101ull) * 0x0102040810204080ull) >> 56);
 }
 
+}  // namespace
 }  // namespace lanecast::detail

@@ -13,6 +13,8 @@
 #include <iterator>
 
 namespace lanecast::detail {
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
 
 /// The rays whose sorted order decides whether a stream is sorted at all: 1024 keys and their
 /// positions, 16 KiB of stack.
@@ -41,13 +43,12 @@ inline std::uint32_t ray_order_key(const T o[3], const T d[3], float cell_scale)
     const float m = std::max(a[0], std::max(a[1], a[2]));
     const float s = std::fabs(float(o[0])) + std::fabs(float(o[1])) + std::fabs(float(o[2]));
     if (!(m > 0 && m <= FLT_MAX) || !(s <= FLT_MAX)) return 0x3FFFFFFFu;
-    const float q = 127.99f / m;  // a[k]·q < 128 since a[k] <= m
     std::uint32_t octant = 0, cell = 0, dir = 0;
     for (int k = 0; k < 3; ++k) {
         octant |= std::uint32_t(std::signbit(d[k]) ? 1u : 0u) << k;
         const float c = float(o[k]) * cell_scale + 2.0f;  // NaN (0·inf at a tiny extent) goes to cell 0
         cell |= std::uint32_t(c >= 0.0f ? std::min(c, 3.5f) : 0.0f) << (2 * k);
-        dir |= spread3(std::uint32_t(a[k] * q)) << k;
+        dir |= spread3(std::uint32_t(a[k] / m * 127.99f)) << k;  // a[k]/m <= 1: below 128 (1/m may overflow)
     }
     return octant << 27 | cell << 21 | dir;
 }
@@ -70,4 +71,5 @@ inline void sort_by_key(std::uint64_t* v, std::uint64_t* tmp, std::size_t n) noe
     }
 }
 
+}  // namespace
 }  // namespace lanecast::detail
