@@ -30,9 +30,10 @@ set(lanecast_isa_stem_sse4.2 sse42)
 set(lanecast_isa_flags_sse4.2 "-msse4.2;-mpopcnt")
 set(lanecast_isa_stem_avx2 avx2)
 set(lanecast_isa_flags_avx2 "-mavx2;-mpopcnt")
-set(lanecast_isa_flags_avx2 "${lanecast_isa_flags_avx2}" PARENT_SCOPE)  # also bench/perf's visit counters
+set(lanecast_isa_flags_avx2 "${lanecast_isa_flags_avx2}" PARENT_SCOPE)  # also bench/perf's visit counters, tests/bvh
 set(lanecast_isa_stem_avx512 avx512)
 set(lanecast_isa_flags_avx512 "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx2;-mpopcnt;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized>")
+set(lanecast_isa_flags_avx512 "${lanecast_isa_flags_avx512}" PARENT_SCOPE)  # also tests/bvh's grouped node test
 
 set(lanecast_isa_sources "")
 foreach(isa IN ITEMS sse4.2 avx2 avx512)

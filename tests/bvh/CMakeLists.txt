@@ -28,3 +28,12 @@ lanecast_add_test(visit_counts_test visit_counts_test.cpp)
 target_include_directories(visit_counts_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 target_include_directories(visit_counts_test SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(visit_counts_test PRIVATE ${lanecast_isa_flags_avx2})
+
+# The grouped node test against the per-ray one (grouped_node_check.hpp), once per ISA that has
+# it, each file with that ISA's flags; a CPU without the ISA skips its test.
+foreach(isa avx2 avx512)
+  lanecast_add_test(grouped_node_${isa}_test grouped_node_${isa}_test.cpp)
+  target_include_directories(grouped_node_${isa}_test PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
+  target_include_directories(grouped_node_${isa}_test SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_options(grouped_node_${isa}_test PRIVATE ${lanecast_isa_flags_${isa}})
+endforeach()
