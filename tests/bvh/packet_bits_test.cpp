@@ -89,7 +89,9 @@ TEST(StreamOrder, KeysGroupByOctantThenOriginThenDirection) {
     EXPECT_EQ(k >> 21, lanecast::detail::ray_order_key(o, near_d, 1.0f) >> 21);  // same octant and cell
     EXPECT_NE(k >> 27, lanecast::detail::ray_order_key(o, flip, 1.0f) >> 27);    // another octant
     EXPECT_NE(k >> 21, lanecast::detail::ray_order_key(far, d, 1.0f) >> 21);     // another origin cell
-    const float zero[3] = {0.0f, 0.0f, 0.0f}, nan[3] = {NAN, 0.0f, 1.0f};
+    const float zero[3] = {0.0f, 0.0f, 0.0f}, nan[3] = {NAN, 0.0f, 1.0f}, nan_y[3] = {1.0f, NAN, 0.0f};
+    EXPECT_EQ(lanecast::detail::ray_order_key(o, nan_y, 1.0f), 0x3FFFFFFFu);  // std::max drops this NaN
+    EXPECT_EQ(lanecast::detail::ray_order_key(o, nan, 1.0f), 0x3FFFFFFFu);
     EXPECT_EQ(lanecast::detail::ray_order_key(o, zero, 1.0f), 0x3FFFFFFFu);
     EXPECT_EQ(lanecast::detail::ray_order_key(nan, d, 1.0f), 0x3FFFFFFFu);
     EXPECT_EQ(lanecast::detail::ray_order_key(o, d, INFINITY) >> 30, 0u);  // a tiny extent stays a key

@@ -40,9 +40,10 @@ inline std::uint32_t spread3(std::uint32_t v) noexcept {
 template <class T>
 inline std::uint32_t ray_order_key(const T o[3], const T d[3], float cell_scale) noexcept {
     const float a[3] = {std::fabs(float(d[0])), std::fabs(float(d[1])), std::fabs(float(d[2]))};
-    const float m = std::max(a[0], std::max(a[1], a[2]));
+    const float m = std::max(a[0], std::max(a[1], a[2]));  // a NaN may be dropped here: tested below
     const float s = std::fabs(float(o[0])) + std::fabs(float(o[1])) + std::fabs(float(o[2]));
-    if (!(m > 0 && m <= FLT_MAX) || !(s <= FLT_MAX)) return 0x3FFFFFFFu;
+    const bool finite = a[0] <= FLT_MAX && a[1] <= FLT_MAX && a[2] <= FLT_MAX && s <= FLT_MAX;
+    if (!finite || !(m > 0)) return 0x3FFFFFFFu;
     std::uint32_t octant = 0, cell = 0, dir = 0;
     for (int k = 0; k < 3; ++k) {
         octant |= std::uint32_t(std::signbit(d[k]) ? 1u : 0u) << k;
