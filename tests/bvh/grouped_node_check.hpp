@@ -41,14 +41,13 @@ inline ld::BvhNode random_node(std::mt19937_64& g) {
 /// origin)·reciprocal, the NaN-dropping min in node_hits's operand order, then the 1 + 2γ₃
 /// widening. A tmin just below it puts the verdict one ulp from flipping.
 inline float exit_of(const ld::BvhNode& nd, const ld::BoxRay& b, int c) {
-    constexpr float widen = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
     float hi = INFINITY;
     for (int a = 0; a < 3; ++a) {
         const int fp = b.near[a] < 3 ? a + 3 : a;
         const float tf = (nd.box[fp][c] - (fp < 3 ? b.o_lo[a] : b.o_hi[a])) * b.inv[a];
         hi = tf < hi ? tf : hi;  // minps(tf, hi): hi when either is NaN
     }
-    return hi * widen;
+    return hi * ld::kExitWiden;
 }
 
 template <class Arch>
@@ -104,8 +103,12 @@ void check_grouped(std::uint64_t seed, int rounds) {
         for (int c = 0; c < ld::kBvhWidth; ++c) {
             ASSERT_EQ(by_child[c], want_rays[c]) << at << " child " << c;
             ASSERT_EQ(((kept >> c) & 1u) != 0, want_rays[c] != 0) << at << " child " << c;
-            if (want_rays[c] != 0) ASSERT_EQ(std::memcmp(&t[c], &want_t[c], sizeof(float)), 0) << at << " child " << c;
-            if (nd.count[c] == 0) ASSERT_EQ(want_rays[c], 0u) << at << " empty slot " << c << " kept";
+            if (want_rays[c] != 0) {
+                ASSERT_EQ(std::memcmp(&t[c], &want_t[c], sizeof(float)), 0) << at << " child " << c;
+            }
+            if (nd.count[c] == 0) {
+                ASSERT_EQ(want_rays[c], 0u) << at << " empty slot " << c << " kept";
+            }
         }
     }
 }

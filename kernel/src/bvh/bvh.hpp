@@ -57,4 +57,13 @@ struct BvhPrim {
 /// Single-threaded.
 void build_bvh(std::vector<BvhPrim>& prims, int leaf_max, Bvh& out);
 
+// Internal linkage: each ISA file gets its own copy, never merged with another ISA's.
+namespace {
+/// Starts loading node `i`'s 4 cache lines (a walk that will visit it soon).
+inline void prefetch_node(const Bvh& bvh, std::uint32_t i) noexcept {
+    const char* node = reinterpret_cast<const char*>(bvh.nodes.data() + i);
+    for (int line = 0; line < int(sizeof(BvhNode)); line += 64) __builtin_prefetch(node + line);
+}
+}  // namespace
+
 }  // namespace lanecast::detail

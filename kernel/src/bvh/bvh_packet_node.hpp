@@ -123,7 +123,6 @@ inline std::uint64_t group_test(const PacketSlabs<Arch, N>& s, const xsimd::batc
                                 const xsimd::batch<float, Arch> (&far_rows)[3], xsimd::batch<float, Arch> best,
                                 xsimd::batch<float, Arch>& acc) noexcept {
     using F = xsimd::batch<float, Arch>;
-    constexpr float widen = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);  // as slab_verdict
     F lo = F(-INFINITY), hi = F(INFINITY);
     for (int a = 0; a < 3; ++a) {
         const F inv = F::load_aligned(s.inv[a][Gi]);
@@ -132,7 +131,7 @@ inline std::uint64_t group_test(const PacketSlabs<Arch, N>& s, const xsimd::batc
         lo = xsimd::max(tn, lo);  // a NaN tn is dropped (max returns its second operand), as in node_hits
         hi = xsimd::min(tf, hi);
     }
-    const F far = hi * F(widen);
+    const F far = hi * F(kExitWiden);
     const auto keep = (lo <= far) & (lo <= group_values<Arch, Gi>(best)) & (far > F::load_aligned(s.tmin[Gi]));
     acc = xsimd::min(acc, xsimd::select(keep, lo, F(INFINITY)));
     return std::uint64_t(Simd<float, Arch>::bits(keep)) << (Gi * kGroupRays<Arch> * kBvhWidth);

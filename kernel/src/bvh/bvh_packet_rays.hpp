@@ -74,16 +74,16 @@ inline PacketRays<kRays<T, Arch, K>> packet_rays(const Bvh& bvh, const RayLanes<
         const B a[3] = {xsimd::abs(r.o.x), xsimd::abs(r.o.y), xsimd::abs(r.o.z)};
         const B pad = float_box_pad<F>(bvh, a[0], a[1], a[2]);
         const B o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
+        // As box_ray: a pad, or a shifted origin, that is not finite makes the ray visit every
+        // child (|o| + grown is the larger magnitude of o ± grown).
+        auto off = !(pad <= B(1e38f));
         for (int k = 0; k < 3; ++k) {
             const B grown = float_grown(a[k], pad);
             by_ray(o[k] + grown).store_aligned(p.o_lo[k]), by_ray(o[k] - grown).store_aligned(p.o_hi[k]);
             by_ray(B(1.0f) / d[k]).store_aligned(p.inv[k]);
+            off = off | !(a[k] + grown <= B(3.4028235e38f));
         }
         by_ray(r.eps).store_aligned(p.tmin_box), by_ray(r.tmax).store_aligned(p.best_box);
-        // As box_ray: a pad, or a shifted origin, that is not finite makes the ray visit every child.
-        auto off = !(pad <= B(1e38f));
-        for (int k = 0; k < 3; ++k)
-            off = off | !(xsimd::abs(o[k]) + float_grown(a[k], pad) <= B(3.4028235e38f));
         const unsigned all = Simd<float, Arch>::bits(off);
         const T* dirs[3] = {dx, dy, dz};
         for (int l = 0; l < kRays<T, Arch, K>; ++l) {
@@ -142,10 +142,9 @@ inline void narrow(PacketRays<kRays<T, Arch, K>>& p, const Gather<T, Arch, K.any
             t = xsimd::min(t, xsimd::swizzle(t, xsimd::make_batch_constant<U, PairSwap>()));
             t = xsimd::swizzle(t, xsimd::make_batch_constant<U, EvenLanes>());
         }
-        alignas(64) float ts[Simd<T, Arch>::W];
-        t.store_aligned(ts);
+        t.store_aligned(p.best_box);  // every ray's entry; only the live rays' are read
         p.hull_best = -INFINITY;
-        for (const int l : set_bits(p.live)) p.best_box[l] = ts[l], p.hull_best = std::max(p.hull_best, ts[l]);
+        for (const int l : set_bits(p.live)) p.hull_best = std::max(p.hull_best, p.best_box[l]);
     } else {
         alignas(64) T ts[Simd<T, Arch>::W];
         g.t.store_aligned(ts);

@@ -139,6 +139,9 @@ inline unsigned lane_bits(xsimd::batch_bool<float, A> m) noexcept {
     }
 }
 
+/// The factor 1 + 2γ₃ that widens a slab exit (Ize 2013): the box tests' one rounding bound.
+inline constexpr float kExitWiden = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
+
 /// The verdict on children [k, k + N) from their slab entry `lo` and exit `hi`: the exit is
 /// widened by 1 + 2γ₃ (Ize 2013); a child is kept (its bit set, shifted by k) iff entry <= exit,
 /// entry <= best and exit > tmin. The entries go to `t_near + k`.
@@ -146,8 +149,7 @@ template <class Arch>
 inline unsigned slab_verdict(xsimd::batch<float, BoxArch<Arch>> lo, xsimd::batch<float, BoxArch<Arch>> hi,
                              float tmin_box, float best_box, float* t_near, int k) noexcept {
     using F = xsimd::batch<float, BoxArch<Arch>>;
-    constexpr float widen = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
-    const F far = hi * F(widen);
+    const F far = hi * F(kExitWiden);
     const auto keep = (lo <= far) & (lo <= F(best_box)) & (far > F(tmin_box));
     lo.store_aligned(t_near + k);
     return lane_bits<BoxArch<Arch>>(keep) << k;
@@ -193,11 +195,7 @@ template <class Arch>
 template <class T>
 [[gnu::always_inline]]
 inline void prefetch_entry(const SphereView<T>& sp, const Bvh& bvh, std::uint32_t first, std::uint32_t count) noexcept {
-    if (count == 0) {
-        const char* node = reinterpret_cast<const char*>(&bvh.nodes[first]);
-        for (int line = 0; line < int(sizeof(BvhNode)); line += 64) __builtin_prefetch(node + line);
-        return;
-    }
+    if (count == 0) return prefetch_node(bvh, first);
     for (const T* a : {sp.cx, sp.cy, sp.cz, sp.r2, sp.id}) __builtin_prefetch(a + first);
 }
 

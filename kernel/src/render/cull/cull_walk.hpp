@@ -29,11 +29,7 @@ struct CullEntry {
 /// (at 10^6 spheres and more each is a miss to memory, and the walk does other work first).
 template <class T>
 inline void prefetch_child(const CullView<T>& v, std::uint32_t first, int count) noexcept {
-    if (count == 0) {
-        const char* node = reinterpret_cast<const char*>(v.bvh->nodes.data() + first);
-        for (int line = 0; line < int(sizeof(BvhNode)); line += 64) __builtin_prefetch(node + line);
-        return;
-    }
+    if (count == 0) return prefetch_node(*v.bvh, first);
     for (const T* a : {v.cx, v.cy, v.cz, v.r, v.r2, v.id}) __builtin_prefetch(a + first);
 }
 
